@@ -5,7 +5,7 @@
 
 #include "gaitkit/dynamics/energy.h"
 #include "gaitkit/dynamics/newton_euler.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 
 namespace {
 

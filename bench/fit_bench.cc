@@ -7,7 +7,7 @@
 #include <random>
 
 #include "gaitkit/fit/leg_fit.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/synth/synthetic_gait.h"
 
 namespace {

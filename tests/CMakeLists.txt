@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(support)
 
 # gaitkit_add_test(NAME SOURCES... DEPS ...): one test binary per layer, registered with ctest.
 function(gaitkit_add_test name)
@@ -10,7 +11,7 @@ function(gaitkit_add_test name)
 endfunction()
 
 gaitkit_add_test(util_test
-  SOURCES util/yaml_reader_test.cc util/atomic_file_test.cc
+  SOURCES util/yaml_reader_test.cc util/atomic_file_test.cc util/stats_test.cc
   DEPS gaitkit::util)
 gaitkit_add_test(geometry_test
   SOURCES geometry/dh_chain_test.cc geometry/planar_leg_ik_test.cc geometry/workspace_test.cc
@@ -39,7 +40,7 @@ gaitkit_add_test(pipeline_test
   DEPS gaitkit::pipeline gaitkit::fit nlohmann_json::nlohmann_json)
 gaitkit_add_test(ostrich_test
   SOURCES pipeline/opensim_motion_test.cc pipeline/ostrich_test.cc
-  DEPS gaitkit::pipeline gaitkit::dynamics)
+  DEPS gaitkit::pipeline gaitkit::dynamics gaitkit_test_support)
 gaitkit_add_test(detect_test
   SOURCES detect/color_blob_detector_test.cc
   DEPS gaitkit::detect gaitkit::pipeline)

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "cli/command.h"
-#include "gaitkit/pipeline/paper_report.h"
-#include "gaitkit/pipeline/source_paper.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/report/paper_report.h"
+#include "gaitkit/report/source_paper.h"
+#include "gaitkit/config/subject.h"
 
 namespace gaitkit::cli {
 

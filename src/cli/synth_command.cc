@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli/command.h"
-#include "gaitkit/pipeline/scene_config.h"
+#include "gaitkit/config/scene_config.h"
 #include "gaitkit/pipeline/synth_run.h"
 
 namespace gaitkit::cli {

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "cli/run_gaitkit.h"
-#include "gaitkit/pipeline/subject.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/config/subject.h"
+#include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
 #include "pipeline/truth_point_files.h"
 

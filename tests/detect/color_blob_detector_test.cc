@@ -12,8 +12,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "gaitkit/pipeline/subject.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/config/subject.h"
+#include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
 
 namespace gaitkit {

@@ -15,7 +15,7 @@
 
 #include "fit_truth.h"
 #include "gaitkit/fit/planar_leg_model.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/source_paths.h"
 

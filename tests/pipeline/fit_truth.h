@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "gaitkit/pipeline/scene_config.h"
+#include "gaitkit/config/scene_config.h"
 #include "gaitkit/pipeline/trial_fit.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 #include "gaitkit/synth/scene_geometry.h"
 #include "gaitkit/synth/synthetic_gait.h"
 

@@ -1,7 +1,7 @@
 // The OpenSim .mot/.sto reader on hand-written files and on the real ostrich files, and the
 // CustomJoint forward kinematics on hand-worked poses.
 
-#include "gaitkit/pipeline/opensim_motion.h"
+#include "gaitkit/io/opensim_motion.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,8 +10,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "gaitkit/pipeline/opensim_model.h"
-#include "gaitkit/pipeline/ostrich_rankin2016.h"
+#include "support/opensim_model.h"
+#include "support/ostrich_rankin2016.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 

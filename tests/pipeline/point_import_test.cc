@@ -15,10 +15,10 @@
 #include <string>
 
 #include "gaitkit/fit/planar_leg_model.h"
-#include "gaitkit/pipeline/deeplabcut_csv.h"
-#include "gaitkit/pipeline/dltdv_xypts.h"
+#include "gaitkit/io/deeplabcut_csv.h"
+#include "gaitkit/io/dltdv_xypts.h"
 #include "gaitkit/pipeline/marker_source.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"

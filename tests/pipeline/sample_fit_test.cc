@@ -16,9 +16,9 @@
 #include <sstream>
 
 #include "gaitkit/fit/planar_leg_model.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 

@@ -14,7 +14,7 @@
 
 #include "fit_truth.h"
 #include "gaitkit/fit/planar_leg_model.h"
-#include "gaitkit/pipeline/scene_config.h"
+#include "gaitkit/config/scene_config.h"
 #include "gaitkit/pipeline/synth_run.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/source_paths.h"

@@ -1,10 +1,10 @@
-#include "gaitkit/pipeline/source_paper.h"
+#include "gaitkit/report/source_paper.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "gaitkit/pipeline/paper_report.h"
+#include "gaitkit/report/paper_report.h"
 
 namespace gaitkit {
 namespace {

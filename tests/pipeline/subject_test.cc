@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

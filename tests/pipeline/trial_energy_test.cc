@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "gaitkit/pipeline/gait_tables.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
 
 namespace gaitkit {

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "gaitkit/pipeline/subject.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/config/subject.h"
+#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit::testing {
 

@@ -13,7 +13,7 @@
 #include <random>
 
 #include "cli/run_gaitkit.h"
-#include "gaitkit/pipeline/scene_config.h"
+#include "gaitkit/config/scene_config.h"
 #include "gaitkit/pipeline/synth_run.h"
 #include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/source_paths.h"

@@ -18,7 +18,7 @@
 
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/pipeline/synth_run.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit::testing {
 

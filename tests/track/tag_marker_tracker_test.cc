@@ -16,7 +16,7 @@
 #include <regex>
 
 #include "gaitkit/detect/tag_detection.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/track/tag_plane_pose.h"
 #include "gaitkit/util/error.h"

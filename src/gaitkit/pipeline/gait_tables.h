@@ -12,9 +12,9 @@
 #include "gaitkit/gait/cycle_normalization.h"
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/gait/table1_row.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
 

@@ -9,9 +9,9 @@
 #include <regex>
 
 #include "gaitkit/camera/camera_file.h"
-#include "gaitkit/pipeline/csv_cells.h"
-#include "gaitkit/pipeline/deeplabcut_csv.h"
-#include "gaitkit/pipeline/dltdv_xypts.h"
+#include "gaitkit/io/csv_cells.h"
+#include "gaitkit/io/deeplabcut_csv.h"
+#include "gaitkit/io/dltdv_xypts.h"
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/units.h"

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "gaitkit/camera/walking_plane.h"
-#include "gaitkit/pipeline/pixel_points.h"
-#include "gaitkit/pipeline/point_mapping.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/io/pixel_points.h"
+#include "gaitkit/io/point_mapping.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
 

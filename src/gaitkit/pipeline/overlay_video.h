@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "gaitkit/camera/walking_plane.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
 

@@ -7,7 +7,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "gaitkit/dynamics/metabolic.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 #include "gaitkit/synth/synthetic_motion.h"
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "gaitkit/camera/walking_plane.h"
-#include "gaitkit/pipeline/scene_config.h"
+#include "gaitkit/config/scene_config.h"
 #include "gaitkit/synth/scene_renderer.h"
 
 namespace gaitkit {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "gaitkit/dynamics/trial_energetics.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
 
 namespace gaitkit {

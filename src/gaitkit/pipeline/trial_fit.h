@@ -14,8 +14,8 @@
 
 #include "gaitkit/fit/leg_fit.h"
 #include "gaitkit/gait/contact_detection.h"
-#include "gaitkit/pipeline/subject.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/config/subject.h"
+#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
 

@@ -1,10 +1,10 @@
-#include "gaitkit/pipeline/dltdv_xypts.h"
+#include "gaitkit/io/dltdv_xypts.h"
 
 #include <algorithm>
 #include <regex>
 #include <set>
 
-#include "gaitkit/pipeline/csv_cells.h"
+#include "gaitkit/io/csv_cells.h"
 #include "gaitkit/util/error.h"
 
 namespace gaitkit {

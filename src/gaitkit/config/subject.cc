@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/scene_config.h"
+#include "gaitkit/config/scene_config.h"
 
 #include <cmath>
 #include <regex>

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "gaitkit/pipeline/opensim_motion.h"
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/opensim_motion.h"
+#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
 

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "gaitkit/pipeline/dltdv_xypts.h"
-#include "gaitkit/pipeline/pixel_points.h"
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/io/dltdv_xypts.h"
+#include "gaitkit/io/pixel_points.h"
+#include "gaitkit/config/subject.h"
 
 namespace gaitkit {
 

@@ -23,7 +23,7 @@
 
 #include <filesystem>
 
-#include "gaitkit/pipeline/pixel_points.h"
+#include "gaitkit/io/pixel_points.h"
 
 namespace gaitkit {
 

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/paper_report.h"
+#include "gaitkit/report/paper_report.h"
 
 #include <cmath>
 #include <cstdio>

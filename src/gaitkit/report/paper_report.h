@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitkit/pipeline/source_paper.h"
+#include "gaitkit/report/source_paper.h"
 
 namespace gaitkit {
 

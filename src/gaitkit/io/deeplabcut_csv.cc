@@ -1,11 +1,11 @@
-#include "gaitkit/pipeline/deeplabcut_csv.h"
+#include "gaitkit/io/deeplabcut_csv.h"
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <map>
 
-#include "gaitkit/pipeline/csv_cells.h"
+#include "gaitkit/io/csv_cells.h"
 #include "gaitkit/util/error.h"
 
 namespace gaitkit {

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/ostrich_rankin2016.h"
+#include "support/ostrich_rankin2016.h"
 
 namespace gaitkit {
 namespace {

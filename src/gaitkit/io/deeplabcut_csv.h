@@ -24,7 +24,7 @@
 #include <filesystem>
 #include <string>
 
-#include "gaitkit/pipeline/pixel_points.h"
+#include "gaitkit/io/pixel_points.h"
 
 namespace gaitkit {
 

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/csv_cells.h"
+#include "gaitkit/io/csv_cells.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/opensim_model.h"
+#include "support/opensim_model.h"
 
 #include <set>
 

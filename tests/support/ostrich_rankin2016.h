@@ -9,7 +9,7 @@
 // ground), R_hip, knee, R_ankle, R_mtp (right leg) and L_hip, knee_0, L_ankle, L_mtp (left).
 // Bodies: pelvis, {R,L}_femur, {R,L}_tibiotarsus, {R,L}_tarsometatarsus, {R,L}_pes.
 
-#include "gaitkit/pipeline/opensim_model.h"
+#include "support/opensim_model.h"
 
 namespace gaitkit {
 

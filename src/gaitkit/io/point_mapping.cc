@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/point_mapping.h"
+#include "gaitkit/io/point_mapping.h"
 
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/yaml_reader.h"

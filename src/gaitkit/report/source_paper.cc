@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/source_paper.h"
+#include "gaitkit/report/source_paper.h"
 
 #include <array>
 #include <cmath>

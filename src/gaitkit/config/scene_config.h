@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 #include "gaitkit/synth/synth_scene.h"
 
 namespace gaitkit {

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/trial_tables.h"
+#include "gaitkit/io/trial_tables.h"
 
 #include <algorithm>
 #include <cmath>

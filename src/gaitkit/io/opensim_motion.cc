@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/opensim_motion.h"
+#include "gaitkit/io/opensim_motion.h"
 
 #include <algorithm>
 #include <cctype>

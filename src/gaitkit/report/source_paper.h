@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitkit/pipeline/subject.h"
+#include "gaitkit/config/subject.h"
 
 namespace gaitkit {
 

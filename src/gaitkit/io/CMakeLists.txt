@@ -1,0 +1,10 @@
+# Readers of other tools' files and our own tables. One source per line.
+gaitkit_add_library(io
+  SOURCES
+    csv_cells.cc
+    deeplabcut_csv.cc
+    dltdv_xypts.cc
+    opensim_motion.cc
+    point_mapping.cc
+    trial_tables.cc
+  DEPS gaitkit::config gaitkit::util yaml-cpp)

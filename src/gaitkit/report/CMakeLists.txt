@@ -1,0 +1,6 @@
+# What a user reads: the paper table (and later the overlay and report.html). One source per line.
+gaitkit_add_library(report
+  SOURCES
+    paper_report.cc
+    source_paper.cc
+  DEPS gaitkit::config gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util)
