@@ -82,3 +82,8 @@ add_dependencies(run_cli_test gaitkit)
 gaitkit_add_test(tag_track_test
   SOURCES track/tag_marker_tracker_test.cc pipeline/track_tags_test.cc
   DEPS gaitkit::track gaitkit::pipeline nlohmann_json::nlohmann_json)
+gaitkit_add_test(output_atomicity_test
+  SOURCES cli/output_atomicity_test.cc
+  DEPS gaitkit::util nlohmann_json::nlohmann_json)
+target_compile_definitions(output_atomicity_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
+add_dependencies(output_atomicity_test gaitkit)

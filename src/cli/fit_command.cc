@@ -10,7 +10,7 @@
 
 #include "cli/command.h"
 #include "gaitkit/pipeline/marker_source.h"
-#include "gaitkit/pipeline/trial_fit.h"
+#include "gaitkit/pipeline/stage_runs.h"
 
 namespace gaitkit::cli {
 
@@ -53,7 +53,7 @@ Command FitCommand() {
           if (!plane->empty()) options.plane = ReadCameraAndPlane(*camera, *plane);
           if (fps_opt->count() > 0) options.fps = *fps;
           MarkerSourceReport report;
-          const TrialFit fit = RunFitFromSource(s, options, *out, *force, &report);
+          const TrialFit fit = RunFitFromSource(s, options, *out, *force, &report).fit;
           std::cout << "markers: " << PointFormatName(report.format) << ", " << report.frames
                     << " frames";
           if (report.fps > 0) std::cout << " at " << report.fps << " fps";

@@ -226,10 +226,9 @@ TEST_F(OstrichTest, ContactsMatchTheForcePlate) {
   const double stance_s = right.liftoff_s[0] - right.touchdown_s[0];
 
   // The events every output of a run shows: the gait stage's, on the levelled foot paths.
-  TrialFit staged = *fit_;
-  AnalyseTrialGait(*subject_, *rows_, &staged);
-  const ContactEvents& kin_left = staged.contacts[0];
-  const ContactEvents& kin_right = staged.contacts[1];
+  const GaitAnalysis staged = AnalyseTrialGait(*subject_, *rows_, *fit_);
+  const ContactEvents& kin_left = staged.legs[0].contacts;
+  const ContactEvents& kin_right = staged.legs[1].contacts;
   ASSERT_EQ(fit_->legs[0].leg, "left");
   std::cout << "force plate (> 20 N): right TD " << right.touchdown_s[0] << " LO "
             << right.liftoff_s[0] << ", left LO " << left.liftoff_s[0] << " TD "
@@ -380,12 +379,14 @@ TEST_F(OstrichTest, EnergyOfTheStride) {
   // measured stance time. Its mean kinetic energy agrees with the central differences above
   // within 1 % (the smoother only trims what the fit's jerk prior left), and the clip holds no
   // whole stride, so the mechanical power is over the clip, as the warning says.
-  const ContactEvents& right = fit_->contacts[1];
+  // The first estimate on the fitted (unlevelled) foot path, as the fit stage used to keep it.
+  const ContactEvents right =
+      DetectContacts(fit_->time_s, fit_->legs[1].foot_m, subject_->contact);
   ASSERT_EQ(right.touchdown_s.size(), 1u);
   ASSERT_EQ(right.liftoff_s.size(), 1u);
   const double stance_s = right.liftoff_s[0] - right.touchdown_s[0];
-  TrialFit fit = *fit_;
-  const GaitAnalysis gait = AnalyseTrialGait(*subject_, *rows_, &fit);
+  const TrialFit& fit = *fit_;
+  const GaitAnalysis gait = AnalyseTrialGait(*subject_, *rows_, fit);
   const TrialEnergy pipeline = ComputeTrialEnergy(*subject_, fit, gait.hip_m, {}, stance_s);
   std::cout << "pipeline energy: mean kinetic " << pipeline.mean_kinetic_j << " J, "
             << pipeline.mechanical_power_w << " W, contact " << stance_s << " s, metabolic "

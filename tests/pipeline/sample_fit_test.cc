@@ -88,7 +88,7 @@ void FitSample(const std::string& sample, const std::string& subject_file) {
     // (16.7 ms; the duty-factor target of 0.02 is 9 ms of a 0.44 s stride, so the mean error
     // is asserted below half a frame). Only footfalls the camera saw count: the foot marker
     // visible around the event (the bird enters and leaves the view).
-    const ContactEvents& contacts = trial.contacts[l];
+    const ContactEvents contacts = DetectContacts(trial.time_s, fit.foot_m, subject.contact);
     std::set<int> foot_seen;
     for (const MarkerRow& r : rows) {
       if (r.leg == leg.name && r.joint == "foot" && r.visible) foot_seen.insert(r.frame);

@@ -17,6 +17,7 @@
 #include "gaitkit/camera/board.h"
 #include "gaitkit/detect/tag_detection.h"
 #include "gaitkit/pipeline/synth_run.h"
+#include "gaitkit/pipeline/stage_runs.h"
 #include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"

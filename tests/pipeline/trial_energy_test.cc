@@ -42,7 +42,7 @@ SampleEnergy EnergyOfSample(const std::string& sample, const std::string& subjec
   out.fit = FitTrial(subject, rows, subject.fit);
   // The gait stage as `gaitkit run` uses it: whole strides, the measured stance time and the
   // levelled hip path.
-  const GaitAnalysis gait = AnalyseTrialGait(subject, rows, &out.fit);
+  const GaitAnalysis gait = AnalyseTrialGait(subject, rows, out.fit);
   std::vector<StrideWindow> strides;
   for (const Stride& st : gait.strides) strides.push_back({st.touchdown_s, st.next_touchdown_s});
   out.energy =

@@ -2,6 +2,8 @@
 // joints.csv's columns, contacts, and the errors.
 
 #include "gaitkit/pipeline/trial_fit.h"
+#include "gaitkit/pipeline/stage_runs.h"
+#include "gaitkit/pipeline/gait_tables.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -31,8 +33,9 @@ fs::path Pipelines(const std::string& name) {
 TEST(TrialFitTest, DoveSlowTruthMarkers) {
   const fs::path out = fs::temp_directory_path() / "gaitkit_trial_fit";
   fs::remove_all(out);
-  const TrialFit fit = RunFit(LoadSubject(Pipelines("dove.yaml")),
-                              Sample("dove_slow") / "truth_markers.csv", out, false);
+  const FitRun run = RunFit(LoadSubject(Pipelines("dove.yaml")),
+                            Sample("dove_slow") / "truth_markers.csv", out, false);
+  const TrialFit& fit = run.fit;
   EXPECT_FALSE(fit.right_to_left);
   ASSERT_EQ(fit.legs.size(), 2u);
   const double truth[3] = {0.0438, 0.0617, 0.0329};
@@ -40,7 +43,7 @@ TEST(TrialFitTest, DoveSlowTruthMarkers) {
     for (int s = 0; s < 3; ++s)
       EXPECT_NEAR(leg.link_lengths_m[s], truth[s], 0.01 * truth[s]) << leg.leg;
     int down = 0;
-    for (bool c : fit.contacts[&leg - &fit.legs[0]].contact) down += c;
+    for (bool c : run.gait.legs[&leg - &fit.legs[0]].contacts.contact) down += c;
     EXPECT_GT(down, 20) << leg.leg;  // the feet do stand on the floor for part of the clip
   }
   std::ifstream joints(out / "joints.csv");
@@ -159,7 +162,9 @@ TEST(TrialFitTest, AngleUncertaintyGrowsInsideAGap) {
               median(seen_ankle) * 180 / M_PI, median(gap_ankle) * 180 / M_PI);
 
   // joints.csv: the sd columns follow bridged, in degrees.
-  const std::string csv = JointsCsv(TrialJointRows(fit), true);
+  std::vector<ContactEvents> no_contacts(fit.legs.size());  // the contact column is not tested
+  for (ContactEvents& c : no_contacts) c.contact.assign(fit.time_s.size(), false);
+  const std::string csv = JointsCsv(TrialJointRows(fit, no_contacts), true);
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);

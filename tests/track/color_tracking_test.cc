@@ -15,6 +15,7 @@
 #include "cli/run_gaitkit.h"
 #include "gaitkit/config/scene_config.h"
 #include "gaitkit/pipeline/synth_run.h"
+#include "gaitkit/pipeline/stage_runs.h"
 #include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"

@@ -91,14 +91,19 @@ GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
 }
 
 GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
-                              TrialFit* fit, GaitInput* input) {
+                              const TrialFit& fit, GaitInput* input) {
   GaitOptions options;
   options.contact = subject.contact;
-  GaitInput built = GaitInputFromFit(subject, *fit, &rows);
+  GaitInput built = GaitInputFromFit(subject, fit, &rows);
   GaitAnalysis gait = AnalyseGait(built, options);
   if (input) *input = std::move(built);
-  for (std::size_t l = 0; l < fit->legs.size(); ++l) fit->contacts[l] = gait.legs[l].contacts;
   return gait;
+}
+
+std::vector<ContactEvents> GaitContacts(const GaitAnalysis& analysis) {
+  std::vector<ContactEvents> contacts;
+  for (const LegGait& leg : analysis.legs) contacts.push_back(leg.contacts);
+  return contacts;
 }
 
 std::string StridesCsv(const GaitAnalysis& a) {
@@ -131,6 +136,10 @@ std::string CyclesCsv(const std::vector<CycleCurves>& curves) {
 }
 
 nlohmann::json GaitSummaryJson(const GaitAnalysis& a, const Table1Row& t) {
+  return {{"gait", GaitJson(a)}, {"table1", Table1Json(t)}};
+}
+
+nlohmann::json GaitJson(const GaitAnalysis& a) {
   nlohmann::json gait = SummaryJson(a.summary);
   gait["direction"] = a.summary.direction;
   gait["velocity_over_whole_strides"] = a.summary.velocity_over_whole_strides;
@@ -156,7 +165,11 @@ nlohmann::json GaitSummaryJson(const GaitAnalysis& a, const Table1Row& t) {
   }
   gait["warnings"] = a.warnings;
   gait["definitions"] = kGaitDefinitions;
-  nlohmann::json table1 = {
+  return gait;
+}
+
+nlohmann::json Table1Json(const Table1Row& t) {
+  return {
       {"step_length_mm", NumberOrNull(t.step_length_m * kMToMm)},
       {"step_length_sd_mm", NumberOrNull(t.step_length_sd_m * kMToMm)},
       {"step_frequency_hz", NumberOrNull(t.step_frequency_hz)},
@@ -169,7 +182,6 @@ nlohmann::json GaitSummaryJson(const GaitAnalysis& a, const Table1Row& t) {
        "the source paper's Table 1: step length = stride length (its complete step), step "
        "frequency = stride frequency, step velocity = step length x step frequency; mass from "
        "the subject file"}};
-  return {{"gait", gait}, {"table1", table1}};
 }
 
 }  // namespace gaitkit

@@ -35,12 +35,14 @@ extern const char* const kGaitDefinitions;
 GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
                            const std::vector<MarkerRow>* rows = nullptr);
 
-// The gait stage on a fitted trial with the subject's gait_events options; the fit's contacts
-// (joints.csv's `contact`, the overlay's phases) are replaced by the gait stage's, found on the
-// levelled foot paths, so every output of a trial shows the same events.
+// The gait stage on a fitted trial with the subject's gait_events options. Its contacts, found
+// once on the levelled foot paths (GaitAnalysis::legs[l].contacts), are the ones every output
+// shows: joints.csv's `contact`, the overlay's phases, the strides. The fit is not changed.
 // `input`, when given, receives the gait input built from the fit (for NormaliseCycles).
 GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
-                              TrialFit* fit, GaitInput* input = nullptr);
+                              const TrialFit& fit, GaitInput* input = nullptr);
+// Each leg's contacts of a gait analysis, in the fit's leg order (for TrialJointRows).
+std::vector<ContactEvents> GaitContacts(const GaitAnalysis& analysis);
 
 std::string StridesCsv(const GaitAnalysis& analysis);
 std::string CyclesCsv(const std::vector<CycleCurves>& curves);
@@ -49,5 +51,8 @@ std::string CyclesCsv(const std::vector<CycleCurves>& curves);
 // the floor tilt, per-leg values and status, warnings and a "definitions" string. Unmeasured
 // values are null.
 nlohmann::json GaitSummaryJson(const GaitAnalysis& analysis, const Table1Row& table1);
+// The two objects on their own.
+nlohmann::json GaitJson(const GaitAnalysis& analysis);
+nlohmann::json Table1Json(const Table1Row& table1);
 
 }  // namespace gaitkit

@@ -8,11 +8,9 @@
 #include <map>
 #include <regex>
 
-#include "gaitkit/camera/camera_file.h"
 #include "gaitkit/io/csv_cells.h"
 #include "gaitkit/io/deeplabcut_csv.h"
 #include "gaitkit/io/dltdv_xypts.h"
-#include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/units.h"
 
@@ -296,41 +294,6 @@ std::vector<MarkerRow> LoadMarkerSource(const Subject& subject, const MarkerSour
   }
   return MarkerRowsFromPixels(subject, points, mapping, *options.plane, *fps,
                               mapping.likelihood_min.value_or(kDefaultLikelihoodMin), out);
-}
-
-TrialFit RunFitFromSource(const Subject& subject, const MarkerSourceOptions& options,
-                          const std::filesystem::path& out_dir, bool force,
-                          MarkerSourceReport* report) {
-  MarkerSourceReport local;
-  MarkerSourceReport* out = report ? report : &local;
-  const std::vector<MarkerRow> rows = LoadMarkerSource(subject, options, out);
-  const std::filesystem::path markers_csv = out_dir / "markers.csv";
-  const bool write_markers = out->format != PointFormat::kGaitkit;
-  if (write_markers && !force) {
-    Check(!std::filesystem::exists(markers_csv),
-          markers_csv.string() + ": already exists; pass --force to overwrite it");
-  }
-  TrialFit fit = RunFit(subject, rows, out_dir, force);
-  if (write_markers) WriteFileAtomically(markers_csv, MarkersCsv(rows), force);
-  return fit;
-}
-
-WalkingPlane ReadCameraAndPlane(const std::string& camera_yaml, const std::string& plane_yaml) {
-  const CameraModel camera = ReadCameraFile(camera_yaml);
-  WalkingPlane plane = ReadPlaneFile(plane_yaml);
-  const CameraModel& p = plane.camera;
-  auto close = [](double a, double b) {
-    return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(a));
-  };
-  Check(camera.width_px == p.width_px && camera.height_px == p.height_px,
-        plane_yaml + ": made for " + std::to_string(p.width_px) + "x" +
-            std::to_string(p.height_px) + " px images, but " + camera_yaml + " is " +
-            std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px) + " px");
-  Check(close(camera.fx, p.fx) && close(camera.fy, p.fy) && close(camera.cx, p.cx) &&
-            close(camera.cy, p.cy),
-        plane_yaml + ": made with a different camera than " + camera_yaml +
-            " (camera_matrix differs); calibrate the plane with this camera");
-  return plane;
 }
 
 }  // namespace gaitkit

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "gaitkit/camera/camera_and_plane.h"
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/io/pixel_points.h"
 #include "gaitkit/io/point_mapping.h"
 #include "gaitkit/config/subject.h"
-#include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
@@ -62,16 +62,5 @@ std::vector<MarkerRow> MarkerRowsFromPixels(const Subject& subject, const PixelP
                                             const PointMapping& mapping, const WalkingPlane& plane,
                                             double fps, double likelihood_min,
                                             MarkerSourceReport* report);
-
-// `gaitkit fit --markers FILE`: LoadMarkerSource, then RunFit into out_dir. Rows imported
-// from pixels are also written as out_dir/markers.csv (the plane coordinates the fit used,
-// for the later stages and for looking at), never over an existing file unless `force`.
-TrialFit RunFitFromSource(const Subject& subject, const MarkerSourceOptions& options,
-                          const std::filesystem::path& out_dir, bool force,
-                          MarkerSourceReport* report = nullptr);
-
-// plane.yaml, checked against the camera.yaml it should have been calibrated with (same
-// image size and camera matrix). Throws Error naming the files.
-WalkingPlane ReadCameraAndPlane(const std::string& camera_yaml, const std::string& plane_yaml);
 
 }  // namespace gaitkit

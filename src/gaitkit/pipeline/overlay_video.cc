@@ -21,9 +21,10 @@ cv::Point2f ToCv(const Eigen::Vector2d& p) {
 
 }  // namespace
 
-void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
-                       const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
-                       const std::filesystem::path& out, bool force) {
+int WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
+                      const std::vector<ContactEvents>& contacts,
+                      const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
+                      const std::filesystem::path& out, bool force) {
   namespace fs = std::filesystem;
   Check(force || !fs::exists(out), out.string() + ": already exists; pass --force to overwrite it");
   cv::VideoCapture capture(video.string());
@@ -59,13 +60,14 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
 
   Progress progress("overlay " + out.filename().string(), static_cast<int>(fit.time_s.size()));
   cv::Mat image;
+  int written = 0;
   for (int f = 0; capture.read(image); ++f) {
     if (f < static_cast<int>(fit.time_s.size())) {
       std::string phases;
       for (std::size_t rank = 0; rank < order.size(); ++rank) {
         const std::size_t l = order[rank];
         const LegFitResult& leg = fit.legs[l];
-        const bool stance = fit.contacts[l].contact[f];
+        const bool stance = contacts[l].contact[f];
         const double lateral = offset_of(l);
         std::vector<cv::Point2f> joints;
         for (int frame : {frames.hip, frames.knee, frames.ankle, frames.foot}) {
@@ -103,6 +105,7 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
       }
     }
     writer.write(image);
+    written = f + 1;
     progress.Update(f + 1);
   }
   writer.release();
@@ -112,6 +115,19 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
     fs::remove(tmp, ec);
     throw Error(out.string() + ": cannot move the finished overlay into place");
   }
+  return written;
+}
+
+void CheckVideoFrames(const std::filesystem::path& file, int frames_expected,
+                      const std::string& shown_name) {
+  cv::VideoCapture capture(file.string());
+  int frames = 0;
+  if (capture.isOpened()) {
+    while (capture.grab()) ++frames;
+  }
+  Check(frames == frames_expected,
+        shown_name + ": reading it back gives " + std::to_string(frames) + " frames, not the " +
+            std::to_string(frames_expected) + " written (disk full, or the encoder failed)");
 }
 
 }  // namespace gaitkit

@@ -13,16 +13,25 @@
 
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/config/subject.h"
+#include "gaitkit/gait/contact_detection.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
 
 // Streams `video` frame by frame into `out` (H.264, written to a temporary name and renamed
-// when complete; never over an existing file unless `force`). Frames beyond the fit are
-// copied without drawing. Throws Error for a video that cannot be read or written.
-void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
-                       const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
-                       const std::filesystem::path& out, bool force);
+// when complete; never over an existing file unless `force`). `contacts` (one per leg, the gait
+// stage's) colour the phases. Frames beyond the fit are copied without drawing. Returns the
+// number of frames written. Throws Error for a video that cannot be read or written.
+int WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
+                      const std::vector<ContactEvents>& contacts,
+                      const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
+                      const std::filesystem::path& out, bool force);
+
+// Opens `file` again and counts its frames: a full disk or a killed encoder leaves a file that
+// does not open or holds fewer frames. Throws Error naming the file and both counts unless it
+// holds `frames_expected`.
+void CheckVideoFrames(const std::filesystem::path& file, int frames_expected,
+                      const std::string& shown_name);
 
 }  // namespace gaitkit

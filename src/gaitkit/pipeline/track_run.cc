@@ -11,7 +11,6 @@
 #include "gaitkit/track/color_marker_tracker.h"
 #include "gaitkit/track/tag_marker_tracker.h"
 #include "gaitkit/track/tag_plane_pose.h"
-#include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/progress.h"
 #include "gaitkit/util/units.h"
@@ -197,31 +196,13 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
   return rows;
 }
 
-TrackReport RunTrack(const Subject& subject, const WalkingPlane& plane,
-                     const std::filesystem::path& video, const std::filesystem::path& out_dir,
-                     bool force) {
-  const std::filesystem::path markers_csv = out_dir / "markers.csv",
-                              report_json = out_dir / "track.json";
-  if (!force) {
-    for (const auto& p : {markers_csv, report_json}) {
-      Check(!std::filesystem::exists(p),
-            p.string() + ": already exists; pass --force to overwrite it");
-    }
-  }
-  TrackReport report;
-  const std::vector<MarkerRow> rows = TrackVideo(subject, plane, video, &report);
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  Check(!ec, out_dir.string() + ": cannot create the output folder: " + ec.message());
-  nlohmann::json json = {{"video", video.string()},
-                         {"fps", report.fps},
-                         {"frames_read", report.frames_read},
-                         {"frames_expected", report.frames_expected},
-                         {"tracked_fraction", report.tracked_fraction},
-                         {"warnings", report.warnings}};
-  WriteFileAtomically(markers_csv, MarkersCsv(rows), force);
-  WriteFileAtomically(report_json, json.dump(2) + "\n", force);
-  return report;
+nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& report) {
+  return {{"video", video.string()},
+          {"fps", report.fps},
+          {"frames_read", report.frames_read},
+          {"frames_expected", report.frames_expected},
+          {"tracked_fraction", report.tracked_fraction},
+          {"warnings", report.warnings}};
 }
 
 }  // namespace gaitkit

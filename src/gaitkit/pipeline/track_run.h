@@ -6,6 +6,7 @@
 // frames missing and warnings. Frames are streamed.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -33,10 +34,7 @@ struct TrackReport {
 std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& plane,
                                   const std::filesystem::path& video, TrackReport* report);
 
-// TrackVideo, then markers.csv and track.json into out_dir (atomically; never over existing
-// files unless `force`).
-TrackReport RunTrack(const Subject& subject, const WalkingPlane& plane,
-                     const std::filesystem::path& video, const std::filesystem::path& out_dir,
-                     bool force);
+// track.json: the report of a tracking run.
+nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& report);
 
 }  // namespace gaitkit

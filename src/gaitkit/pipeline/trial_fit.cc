@@ -7,10 +7,9 @@
 
 #include "gaitkit/fit/planar_leg_model.h"
 #include "gaitkit/geometry/planar_leg_ik.h"
-#include "gaitkit/pipeline/gait_tables.h"
-#include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/json_number.h"
+#include "gaitkit/util/stats.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
@@ -163,7 +162,6 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
     }
     out.legs.push_back(FitLeg(subject.chain, obs, options));
     const LegFitResult& fitted = out.legs.back();
-    out.contacts.push_back(DetectContacts(out.time_s, fitted.foot_m, subject.contact));
     for (int s = 0; s < 3; ++s) {
       if (!fitted.length_fitted[s] && options.fit_link_lengths) {
         out.warnings.push_back("leg '" + leg.name + "': " + LinkNames(subject)[s] + " " +
@@ -181,7 +179,9 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
   return out;
 }
 
-std::vector<JointRow> TrialJointRows(const TrialFit& fit) {
+std::vector<JointRow> TrialJointRows(const TrialFit& fit,
+                                     const std::vector<ContactEvents>& contacts) {
+  Check(contacts.size() == fit.legs.size(), "joints.csv: one contact series per leg is needed");
   std::vector<JointRow> rows;
   for (std::size_t f = 0; f < fit.time_s.size(); ++f) {
     for (std::size_t l = 0; l < fit.legs.size(); ++l) {
@@ -197,7 +197,7 @@ std::vector<JointRow> TrialJointRows(const TrialFit& fit) {
                  leg.hip_m[f].y() * kMToMm,
                  leg.foot_m[f].x() * kMToMm,
                  leg.foot_m[f].y() * kMToMm,
-                 static_cast<bool>(fit.contacts[l].contact[f]),
+                 static_cast<bool>(contacts[l].contact[f]),
                  std::isnan(residual) ? std::nan("") : residual * kMToMm,
                  static_cast<bool>(leg.bridged[f])};
       r.hip_sd_deg = leg.q_sd[f][0] * kRadToDeg;
@@ -219,19 +219,54 @@ double MedianOf(std::vector<double> v) {
 
 }  // namespace
 
+double TrialFrameRate(const TrialFit& fit) {
+  return fit.time_s.size() > 1
+             ? (fit.time_s.size() - 1) / (fit.time_s.back() - fit.time_s.front())
+             : 0.0;
+}
+
+double TrialFitRmsMm(const TrialFit& fit) {
+  double total_sq = 0;
+  int total_n = 0;
+  for (const LegFitResult& leg : fit.legs) {
+    total_sq += leg.rms_m * leg.rms_m * leg.num_markers;
+    total_n += leg.num_markers;
+  }
+  return total_n ? std::sqrt(total_sq / total_n) * kMToMm : 0.0;
+}
+
+nlohmann::json LinkLengthsJson(const Subject& subject, const LegFitResult& leg) {
+  const std::vector<std::string> names = LinkNames(subject);
+  nlohmann::json l;
+  for (int s = 0; s < 3; ++s) {
+    l["link_lengths_mm"][names[s]] = leg.link_lengths_m[s] * kMToMm;
+    l["link_lengths_sd_mm"][names[s]] = NumberOrNull(leg.link_lengths_sd_m[s] * kMToMm);
+  }
+  return l;
+}
+
+std::vector<JointAngleRange> JointAngleRanges(const TrialFit& fit) {
+  std::vector<JointAngleRange> ranges;
+  for (const LegFitResult& leg : fit.legs) {
+    double kmin = 1e9, kmax = -1e9, amin = 1e9, amax = -1e9;
+    for (const Eigen::Vector3d& q : leg.q) {
+      kmin = std::min(kmin, q[1] * kRadToDeg), kmax = std::max(kmax, q[1] * kRadToDeg);
+      amin = std::min(amin, q[2] * kRadToDeg), amax = std::max(amax, q[2] * kRadToDeg);
+    }
+    ranges.push_back({leg.leg, kmin, kmax, amin, amax});
+  }
+  return ranges;
+}
+
 nlohmann::json TrialFitJson(const Subject& subject, const TrialFit& fit) {
   nlohmann::json j;
   j["direction"] = fit.right_to_left ? "left" : "right";
   j["frames"] = fit.time_s.size();
-  double total_sq = 0;
-  int total_n = 0;
   const char* joints[3] = {"hip", "knee", "ankle"};
   const std::vector<std::string> names = LinkNames(subject);
   for (const LegFitResult& leg : fit.legs) {
-    nlohmann::json l;
+    nlohmann::json l = LinkLengthsJson(subject, leg);
     for (int s = 0; s < 3; ++s) {
-      l["link_lengths_mm"][names[s]] = leg.link_lengths_m[s] * kMToMm;
-      l["link_lengths_sd_mm"][names[s]] = NumberOrNull(leg.link_lengths_sd_m[s] * kMToMm);
       l["link_lengths_status"][names[s]] =
           leg.length_notes[s].empty() ? std::string("fitted") : leg.length_notes[s];
     }
@@ -258,10 +293,8 @@ nlohmann::json TrialFitJson(const Subject& subject, const TrialFit& fit) {
                    {"converged", leg.converged},
                    {"summary", leg.solver_summary}};
     j["legs"][leg.leg] = l;
-    total_sq += leg.rms_m * leg.rms_m * leg.num_markers;
-    total_n += leg.num_markers;
   }
-  j["fit_rms_mm"] = total_n ? std::sqrt(total_sq / total_n) * kMToMm : 0.0;
+  j["fit_rms_mm"] = TrialFitRmsMm(fit);
   j["subject"] = subject.file;
   j["warnings"] = fit.warnings;
   j["units"] =
@@ -271,30 +304,6 @@ nlohmann::json TrialFitJson(const Subject& subject, const TrialFit& fit) {
       "frames_with_high_residual: frames with a marker rejected as a gross error, or a frame "
       "residual above 3× the leg's median frame residual (and above the marker sigma)";
   return j;
-}
-
-TrialFit RunFit(const Subject& subject, const std::filesystem::path& markers_csv,
-                const std::filesystem::path& out_dir, bool force) {
-  return RunFit(subject, ReadMarkersCsv(markers_csv), out_dir, force);
-}
-
-TrialFit RunFit(const Subject& subject, const std::vector<MarkerRow>& rows,
-                const std::filesystem::path& out_dir, bool force) {
-  const std::filesystem::path joints = out_dir / "joints.csv", json = out_dir / "fit.json";
-  if (!force) {
-    for (const auto& p : {joints, json}) {
-      Check(!std::filesystem::exists(p),
-            p.string() + ": already exists; pass --force to overwrite it");
-    }
-  }
-  TrialFit fit = FitTrial(subject, rows, subject.fit);
-  AnalyseTrialGait(subject, rows, &fit);  // joints.csv's contacts as `gaitkit run` finds them
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  Check(!ec, out_dir.string() + ": cannot create the output folder: " + ec.message());
-  WriteFileAtomically(joints, JointsCsv(TrialJointRows(fit), /*with_sd=*/true), force);
-  WriteFileAtomically(json, TrialFitJson(subject, fit).dump(2) + "\n", force);
-  return fit;
 }
 
 }  // namespace gaitkit

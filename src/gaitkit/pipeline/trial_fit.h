@@ -5,7 +5,8 @@
 // coordinates turn into the sagittal frame (mirrored for a subject walking right to left,
 // DESIGN.md §2); each leg is fitted over the whole trial (fit/leg_fit.h); where a leg's own
 // hip marker is hidden, the other leg's hip marker stands in for it (one pelvis: the hips
-// coincide in the sagittal plane), with a looser sigma; contacts come from the fitted foot.
+// coincide in the sagittal plane), with a looser sigma. Contacts are the gait stage's
+// (pipeline/gait_tables.h), found once on the levelled foot paths.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -23,10 +24,6 @@ struct TrialFit {
   bool right_to_left = false;
   std::vector<double> time_s;
   std::vector<LegFitResult> legs;  // in the subject's leg order
-  // Per leg: a first estimate on the fitted (unlevelled) foot path; the gait stage
-  // (AnalyseTrialGait in gait_tables.h) replaces it with its levelled, refined events, which
-  // RunFit and `gaitkit run` write.
-  std::vector<ContactEvents> contacts;
   std::vector<std::string> warnings;
 };
 
@@ -35,15 +32,23 @@ struct TrialFit {
 TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
                   const LegFitOptions& options);
 
-std::vector<JointRow> TrialJointRows(const TrialFit& fit);
+// joints.csv's rows; `contacts` (one per leg, the gait stage's) give the `contact` column.
+std::vector<JointRow> TrialJointRows(const TrialFit& fit,
+                                     const std::vector<ContactEvents>& contacts);
 nlohmann::json TrialFitJson(const Subject& subject, const TrialFit& fit);
 
-// Reads markers, fits, writes joints.csv and fit.json into out_dir (atomically, never over
-// existing files unless `force`).
-TrialFit RunFit(const Subject& subject, const std::filesystem::path& markers_csv,
-                const std::filesystem::path& out_dir, bool force);
-// The same from rows read elsewhere (an importer: DeepLabCut, DLTdv).
-TrialFit RunFit(const Subject& subject, const std::vector<MarkerRow>& rows,
-                const std::filesystem::path& out_dir, bool force);
+// Frames per second from the trial's time stamps (0 for fewer than 2 frames).
+double TrialFrameRate(const TrialFit& fit);
+// The RMS over every marker residual of all legs, mm (0 without residuals).
+double TrialFitRmsMm(const TrialFit& fit);
+// {"link_lengths_mm": {segment: mm}, "link_lengths_sd_mm": {segment: mm or null}} of one leg.
+nlohmann::json LinkLengthsJson(const Subject& subject, const LegFitResult& leg);
+
+// The range of the fitted knee (θ3) and ankle (θ4) angles over the trial's frames, per leg.
+struct JointAngleRange {
+  std::string leg;
+  double knee_min_deg = 0, knee_max_deg = 0, ankle_min_deg = 0, ankle_max_deg = 0;
+};
+std::vector<JointAngleRange> JointAngleRanges(const TrialFit& fit);
 
 }  // namespace gaitkit

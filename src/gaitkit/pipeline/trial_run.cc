@@ -5,32 +5,15 @@
 #include <cstdio>
 #include <sstream>
 
-#include "gaitkit/gait/cycle_normalization.h"
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/pipeline/gait_tables.h"
 #include "gaitkit/pipeline/marker_source.h"
-#include "gaitkit/pipeline/overlay_video.h"
-#include "gaitkit/config/subject.h"
-#include "gaitkit/pipeline/track_run.h"
-#include "gaitkit/pipeline/trial_energy.h"
-#include "gaitkit/pipeline/trial_fit.h"
-#include "gaitkit/io/trial_tables.h"
-#include "gaitkit/util/atomic_file.h"
+#include "gaitkit/pipeline/output_registry.h"
+#include "gaitkit/pipeline/trial_summary.h"
 #include "gaitkit/util/error.h"
-#include "gaitkit/util/json_number.h"
-#include "gaitkit/util/units.h"
 
 namespace gaitkit {
 namespace fs = std::filesystem;
-namespace {
-
-// Quality thresholds for summary.json's warnings (stated there too).
-// Markers hidden by the body or the other leg count as not tracked: the bundled samples show
-// 72-88 % of marker-frames, so only under 60 % says the tracking itself is failing.
-constexpr double kLowTrackedFraction = 0.6;
-constexpr double kHighFitRmsFactor = 3.0;  // fit RMS over 3 × the markers' sigma
-
-}  // namespace
 
 void RunOptions::Check() const {
   gaitkit::Check(video.empty() != markers.empty(),
@@ -47,27 +30,24 @@ void RunOptions::Check() const {
 RunResult RunTrial(const RunOptions& options) {
   options.Check();
   const bool from_video = !options.video.empty();
-  std::vector<fs::path> outputs;
-  for (const char* name : {"markers.csv", "joints.csv", "fit.json", "strides.csv", "cycles.csv",
-                           "energy.csv", "summary.json"}) {
-    outputs.push_back(options.out_dir / name);
-  }
-  if (from_video) outputs.push_back(options.out_dir / "track.json");
-  if (from_video && options.overlay) outputs.push_back(options.out_dir / "overlay.mp4");
   // Reading markers.csv from the output folder itself rewrites nothing there.
   std::error_code same_ec;
   const bool markers_in_place =
       !from_video && fs::equivalent(options.markers, options.out_dir / "markers.csv", same_ec);
-  if (!options.force) {
-    for (const fs::path& p : outputs) {
-      if (markers_in_place && p.filename() == "markers.csv") continue;
-      gaitkit::Check(!fs::exists(p), p.string() + ": already exists; pass --force to overwrite it");
-    }
-  }
+
+  // Which files this run writes, known before any work: refuse early without --force.
+  TrialResults results;
+  results.video = options.video;
+  results.overlay = from_video && options.overlay;
+  results.write_markers = !markers_in_place;
+  if (from_video) results.track.emplace();  // filled by the track stage below
+  const std::vector<const OutputFile*> plan =
+      OutputsFor(results, OutputStage::kTrack, OutputStage::kReport);
+  CheckOutputsFree(plan, options.out_dir, options.force);
 
   const Subject subject = LoadSubject(options.subject);
-  std::optional<WalkingPlane> plane;
-  if (!options.camera.empty()) plane = ReadCameraAndPlane(options.camera, options.plane);
+  results.subject = &subject;
+  if (!options.camera.empty()) results.plane = ReadCameraAndPlane(options.camera, options.plane);
 
   RunResult result;
   auto clock = std::chrono::steady_clock::now();
@@ -77,33 +57,32 @@ RunResult RunTrial(const RunOptions& options) {
     clock = now;
   };
 
-  // Track (or import), fit, gait, energy: all in memory first.
-  std::vector<MarkerRow> rows;
+  // Track (or import), fit, gait, energy: all in memory first, each stage once.
   std::vector<std::string> warnings;
-  TrackReport track;
   double tracked_fraction = 0;
   if (from_video) {
-    rows = TrackVideo(subject, *plane, options.video, &track);
-    tracked_fraction = track.tracked_fraction;
-    warnings.insert(warnings.end(), track.warnings.begin(), track.warnings.end());
+    results.markers = TrackVideo(subject, *results.plane, options.video, &*results.track);
+    tracked_fraction = results.track->tracked_fraction;
+    warnings.insert(warnings.end(), results.track->warnings.begin(),
+                    results.track->warnings.end());
   } else {
     MarkerSourceOptions source;
     source.file = options.markers;
     source.mapping_file = options.mapping;
-    source.plane = plane;
+    source.plane = results.plane;
     source.fps = options.fps;
     MarkerSourceReport report;
-    rows = LoadMarkerSource(subject, source, &report);
+    results.markers = LoadMarkerSource(subject, source, &report);
     tracked_fraction = report.visible_fraction;
     warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
   }
   lap(from_video ? "track" : "import");
-  TrialFit fit = FitTrial(subject, rows, subject.fit);
+  const TrialFit& fit = results.fit.emplace(FitTrial(subject, results.markers, subject.fit));
   lap("fit");
   warnings.insert(warnings.end(), fit.warnings.begin(), fit.warnings.end());
 
-  GaitInput gait_input;
-  const GaitAnalysis gait = AnalyseTrialGait(subject, rows, &fit, &gait_input);
+  const GaitAnalysis& gait = results.gait.emplace(
+      AnalyseTrialGait(subject, results.markers, fit, &results.gait_input.emplace()));
   warnings.insert(warnings.end(), gait.warnings.begin(), gait.warnings.end());
 
   lap("gait");
@@ -111,101 +90,29 @@ RunResult RunTrial(const RunOptions& options) {
   for (const Stride& s : gait.strides) windows.push_back({s.touchdown_s, s.next_touchdown_s});
   const double contact_time =
       std::isfinite(gait.summary.stance_s.mean) ? gait.summary.stance_s.mean : 0.0;
-  const TrialEnergy energy = ComputeTrialEnergy(subject, fit, gait.hip_m, windows, contact_time);
+  const TrialEnergy& energy = results.energy.emplace(
+      ComputeTrialEnergy(subject, fit, gait.hip_m, windows, contact_time));
   warnings.insert(warnings.end(), energy.warnings.begin(), energy.warnings.end());
 
   lap("energy");
-  const nlohmann::json fit_json = TrialFitJson(subject, fit);
-  const double fit_rms_mm = fit_json.value("fit_rms_mm", 0.0);
-  if (tracked_fraction < kLowTrackedFraction) {
-    char w[160];
-    std::snprintf(w, sizeof w, "low tracked fraction: %.1f %% of marker-frames were seen",
-                  100 * tracked_fraction);
+  for (const std::string& w : TrialQualityWarnings(subject, tracked_fraction, TrialFitRmsMm(fit)))
     warnings.push_back(w);
-  }
-  if (fit_rms_mm > kHighFitRmsFactor * subject.fit.marker_sigma_m * kMToMm) {
-    char w[200];
-    std::snprintf(w, sizeof w,
-                  "high fit residual: %.2f mm RMS, over %.0f × the markers' %.2f mm sigma "
-                  "(wrong subject file, lateral offsets or calibration?)",
-                  fit_rms_mm, kHighFitRmsFactor, subject.fit.marker_sigma_m * kMToMm);
-    warnings.push_back(w);
-  }
 
-  // summary.json (DESIGN.md §4).
-  nlohmann::json s;
-  s["gaitkit_version"] = GAITKIT_VERSION;
-  s["subject"] = options.subject.string();
-  s["video"] = from_video ? options.video.string() : "";
-  s["markers"] = from_video ? (options.out_dir / "markers.csv").string() : options.markers.string();
-  const double fps = fit.time_s.size() > 1
-                         ? (fit.time_s.size() - 1) / (fit.time_s.back() - fit.time_s.front())
-                         : 0.0;
-  s["fps"] = from_video ? track.fps : fps;
-  s["frames"] = fit.time_s.size();
-  s["direction"] = fit.right_to_left ? "left" : "right";
-  for (const auto& [leg, lengths] : fit_json["legs"].items()) {
-    s["link_lengths_mm"][leg] = lengths["link_lengths_mm"];
-    s["link_lengths_sd_mm"][leg] = lengths["link_lengths_sd_mm"];
-  }
-  const nlohmann::json gait_json =
-      GaitSummaryJson(gait, MakeTable1Row(gait.summary, subject.mass_kg));
-  s["gait"] = gait_json["gait"];
-  for (std::size_t l = 0; l < fit.legs.size(); ++l) {
-    double kmin = 1e9, kmax = -1e9, amin = 1e9, amax = -1e9;
-    for (const Eigen::Vector3d& q : fit.legs[l].q) {
-      kmin = std::min(kmin, q[1] * kRadToDeg), kmax = std::max(kmax, q[1] * kRadToDeg);
-      amin = std::min(amin, q[2] * kRadToDeg), amax = std::max(amax, q[2] * kRadToDeg);
-    }
-    s["angles_deg"][fit.legs[l].leg] = {{"knee", {{"min", kmin}, {"max", kmax}}},
-                                        {"ankle", {{"min", amin}, {"max", amax}}}};
-  }
-  s["energy"] = EnergyJson(energy);
-  s["table1"] = gait_json["table1"];
-  s["quality"] = {
-      {"tracked_fraction", tracked_fraction},
-      {"fit_rms_mm", NumberOrNull(fit_rms_mm)},
-      {"strides_used", gait.strides.size()},
-      {"strides_dropped", gait.dropped_strides},
-      {"warnings", warnings},
-      {"thresholds",
-       "warnings for fewer than 2 whole strides, under 60 % of marker-frames "
-       "tracked (hidden markers count as untracked), and a fit RMS over 3 × the markers' sigma"}};
-
-  result.summary = s;
+  SummarySources sources;
+  sources.subject = options.subject;
+  sources.video = options.video;
+  sources.markers = from_video ? options.out_dir / "markers.csv" : options.markers;
+  result.summary = results.summary.emplace(
+      TrialSummaryJson(results, sources, tracked_fraction, warnings));
   result.warnings = warnings;
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  gaitkit::Check(!ec,
-                 options.out_dir.string() + ": cannot create the output folder: " + ec.message());
-  auto write = [&](const char* name, const std::string& content) {
-    WriteFileAtomically(options.out_dir / name, content,
-                        options.force || (markers_in_place && std::string(name) == "markers.csv"));
-    result.files.push_back((options.out_dir / name).string());
-  };
-  if (!markers_in_place) write("markers.csv", MarkersCsv(rows));
-  if (from_video) {
-    nlohmann::json t = {{"video", options.video.string()},
-                        {"frames_read", track.frames_read},
-                        {"frames_expected", track.frames_expected},
-                        {"fps", track.fps},
-                        {"tracked_fraction", track.tracked_fraction},
-                        {"warnings", track.warnings}};
-    write("track.json", t.dump(2) + "\n");
-  }
-  write("joints.csv", JointsCsv(TrialJointRows(fit)));
-  write("fit.json", fit_json.dump(2) + "\n");
-  write("strides.csv", StridesCsv(gait));
-  write("cycles.csv", CyclesCsv(NormaliseCycles(gait_input, gait)));
-  write("energy.csv", EnergyCsv(subject, fit, energy));
-  write("summary.json", s.dump(2) + "\n");
-  lap("write");
-  if (from_video && options.overlay) {
-    WriteOverlayVideo(subject, *plane, fit, rows, options.video, options.out_dir / "overlay.mp4",
-                      options.force);
-    result.files.push_back((options.out_dir / "overlay.mp4").string());
-    lap("overlay");
-  }
+
+  const WrittenOutputs written = WriteOutputs(results, plan, options.out_dir, options.force);
+  result.files = written.files;
+  double write_s = 0, overlay_s = 0;
+  for (const auto& [name, seconds] : written.seconds)
+    (name == "overlay.mp4" ? overlay_s : write_s) += seconds;
+  result.stage_seconds.emplace_back("write", write_s);
+  if (results.overlay) result.stage_seconds.emplace_back("overlay", overlay_s);
   return result;
 }
 

@@ -1,3 +1,4 @@
 gaitkit_add_library(util
   SOURCES atomic_file.cc progress.cc stats.cc yaml_reader.cc
+    staged_folder.cc
   DEPS yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)

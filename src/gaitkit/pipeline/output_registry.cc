@@ -1,0 +1,133 @@
+#include "gaitkit/pipeline/output_registry.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "gaitkit/gait/cycle_normalization.h"
+#include "gaitkit/pipeline/gait_tables.h"
+#include "gaitkit/pipeline/overlay_video.h"
+#include "gaitkit/util/error.h"
+
+namespace gaitkit {
+namespace {
+
+// The writers: each turns one stage result into one file.
+void WriteMarkers(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, MarkersCsv(r.markers));
+}
+void WriteTrackJson(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, TrackJson(r.video, *r.track).dump(2) + "\n");
+}
+void WriteJoints(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name,
+                   JointsCsv(TrialJointRows(*r.fit, GaitContacts(*r.gait)), r.joints_with_sd));
+}
+void WriteFitJson(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, TrialFitJson(*r.subject, *r.fit).dump(2) + "\n");
+}
+void WriteStrides(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, StridesCsv(*r.gait));
+}
+void WriteCycles(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, CyclesCsv(NormaliseCycles(*r.gait_input, *r.gait)));
+}
+void WriteEnergy(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, EnergyCsv(*r.subject, *r.fit, *r.energy));
+}
+void WriteSummary(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, r.summary->dump(2) + "\n");
+}
+void WriteOverlay(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  const std::filesystem::path path = folder.StagingPath(name);
+  const int frames = WriteOverlayVideo(*r.subject, *r.plane, *r.fit, GaitContacts(*r.gait),
+                                       r.markers, r.video, path, /*force=*/true);
+  CheckVideoFrames(path, frames, folder.FinalPath(name).string());
+}
+
+bool Always(const TrialResults&) { return true; }
+bool MarkersMade(const TrialResults& r) { return r.write_markers; }
+bool Tracked(const TrialResults& r) { return r.track.has_value(); }
+bool OverlayWanted(const TrialResults& r) { return r.overlay && !r.video.empty(); }
+
+// THE table: one entry per output file, in writing order.
+const std::vector<OutputFile> kOutputs = {
+    {"markers.csv", OutputStage::kTrack, "every marker in every frame: pixels and plane mm",
+     MarkersMade, WriteMarkers},
+    {"track.json", OutputStage::kTrack, "the tracking report: frames read, tracked fraction",
+     Tracked, WriteTrackJson},
+    {"joints.csv", OutputStage::kFit, "per frame and leg: joint angles, hip and foot, contact",
+     Always, WriteJoints},
+    {"fit.json", OutputStage::kFit, "the leg fit: link lengths with sd, residuals, solver",
+     Always, WriteFitJson},
+    {"strides.csv", OutputStage::kGait, "one row per whole stride and leg", Always,
+     WriteStrides},
+    {"cycles.csv", OutputStage::kGait, "joint angles over 0-100 % of the stride", Always,
+     WriteCycles},
+    {"energy.csv", OutputStage::kEnergy, "per frame and segment: energies, torques, powers",
+     Always, WriteEnergy},
+    {"summary.json", OutputStage::kSummary, "the trial in one object (DESIGN.md §4)", Always,
+     WriteSummary},
+    {"overlay.mp4", OutputStage::kReport, "the video with the fitted legs drawn over it",
+     OverlayWanted, WriteOverlay},
+};
+
+const OutputFile* Find(const std::string& name) {
+  for (const OutputFile& o : kOutputs) {
+    if (name == o.name) return &o;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const std::vector<OutputFile>& OutputRegistry() { return kOutputs; }
+
+std::vector<const OutputFile*> OutputsFor(const TrialResults& results, OutputStage first,
+                                          OutputStage last) {
+  std::vector<const OutputFile*> out;
+  for (const OutputFile& o : kOutputs) {
+    if (o.stage >= first && o.stage <= last && o.applies(results)) out.push_back(&o);
+  }
+  return out;
+}
+
+std::vector<std::string> OutputNames(const std::vector<const OutputFile*>& outputs) {
+  std::vector<std::string> names;
+  for (const OutputFile* o : outputs) names.push_back(o->name);
+  return names;
+}
+
+void CheckOutputsFree(const std::vector<const OutputFile*>& outputs,
+                      const std::filesystem::path& dir, bool force) {
+  CheckOutputsAbsent(dir, OutputNames(outputs), force);
+}
+
+WrittenOutputs WriteOutputs(const TrialResults& results,
+                            const std::vector<const OutputFile*>& outputs,
+                            const std::filesystem::path& dir, bool force) {
+  CheckOutputsFree(outputs, dir, force);
+  const std::vector<std::string> names = OutputNames(outputs);
+  OutputStage first = OutputStage::kReport;
+  for (const OutputFile* o : outputs) first = std::min(first, o->stage);
+  // What of DIR survives: files this command does not write; with --force, gaitkit's own
+  // files only when they come from a stage before this command's first (its inputs).
+  const StagedFolder::Keep keep = [&](const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) != names.end()) return false;
+    const OutputFile* ours = Find(name);
+    return !ours || !force || ours->stage < first;
+  };
+  StagedFolder folder(dir, keep);
+  WrittenOutputs written;
+  for (const OutputFile* o : outputs) {
+    const auto start = std::chrono::steady_clock::now();
+    o->write(results, folder, o->name);
+    written.files.push_back(folder.FinalPath(o->name).string());
+    written.seconds.emplace_back(
+        o->name,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  folder.Publish();
+  return written;
+}
+
+}  // namespace gaitkit

@@ -1,0 +1,81 @@
+#include "gaitkit/pipeline/trial_summary.h"
+
+#include <cstdio>
+
+#include "gaitkit/gait/table1_row.h"
+#include "gaitkit/pipeline/gait_tables.h"
+#include "gaitkit/util/json_number.h"
+#include "gaitkit/util/units.h"
+
+namespace gaitkit {
+namespace {
+
+// Quality thresholds for summary.json's warnings (stated there too).
+// Markers hidden by the body or the other leg count as not tracked: the bundled samples show
+// 72-88 % of marker-frames, so only under 60 % says the tracking itself is failing.
+constexpr double kLowTrackedFraction = 0.6;
+constexpr double kHighFitRmsFactor = 3.0;  // fit RMS over 3 × the markers' sigma
+
+}  // namespace
+
+std::vector<std::string> TrialQualityWarnings(const Subject& subject, double tracked_fraction,
+                                              double fit_rms_mm) {
+  std::vector<std::string> warnings;
+  if (tracked_fraction < kLowTrackedFraction) {
+    char w[160];
+    std::snprintf(w, sizeof w, "low tracked fraction: %.1f %% of marker-frames were seen",
+                  100 * tracked_fraction);
+    warnings.push_back(w);
+  }
+  if (fit_rms_mm > kHighFitRmsFactor * subject.fit.marker_sigma_m * kMToMm) {
+    char w[200];
+    std::snprintf(w, sizeof w,
+                  "high fit residual: %.2f mm RMS, over %.0f × the markers' %.2f mm sigma "
+                  "(wrong subject file, lateral offsets or calibration?)",
+                  fit_rms_mm, kHighFitRmsFactor, subject.fit.marker_sigma_m * kMToMm);
+    warnings.push_back(w);
+  }
+  return warnings;
+}
+
+nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sources,
+                                double tracked_fraction,
+                                const std::vector<std::string>& warnings) {
+  const Subject& subject = *r.subject;
+  const TrialFit& fit = *r.fit;
+  const GaitAnalysis& gait = *r.gait;
+  const bool from_video = r.track.has_value();
+  nlohmann::json s;
+  s["gaitkit_version"] = GAITKIT_VERSION;
+  s["subject"] = sources.subject.string();
+  s["video"] = from_video ? sources.video.string() : "";
+  s["markers"] = sources.markers.string();
+  s["fps"] = from_video ? r.track->fps : TrialFrameRate(fit);
+  s["frames"] = fit.time_s.size();
+  s["direction"] = fit.right_to_left ? "left" : "right";
+  for (const LegFitResult& leg : fit.legs) {
+    const nlohmann::json lengths = LinkLengthsJson(subject, leg);
+    s["link_lengths_mm"][leg.leg] = lengths["link_lengths_mm"];
+    s["link_lengths_sd_mm"][leg.leg] = lengths["link_lengths_sd_mm"];
+  }
+  s["gait"] = GaitJson(gait);
+  for (const JointAngleRange& range : JointAngleRanges(fit)) {
+    s["angles_deg"][range.leg] = {
+        {"knee", {{"min", range.knee_min_deg}, {"max", range.knee_max_deg}}},
+        {"ankle", {{"min", range.ankle_min_deg}, {"max", range.ankle_max_deg}}}};
+  }
+  s["energy"] = EnergyJson(*r.energy);
+  s["table1"] = Table1Json(MakeTable1Row(gait.summary, subject.mass_kg));
+  s["quality"] = {
+      {"tracked_fraction", tracked_fraction},
+      {"fit_rms_mm", NumberOrNull(TrialFitRmsMm(fit))},
+      {"strides_used", gait.strides.size()},
+      {"strides_dropped", gait.dropped_strides},
+      {"warnings", warnings},
+      {"thresholds",
+       "warnings for fewer than 2 whole strides, under 60 % of marker-frames "
+       "tracked (hidden markers count as untracked), and a fit RMS over 3 × the markers' sigma"}};
+  return s;
+}
+
+}  // namespace gaitkit

@@ -1,0 +1,30 @@
+#pragma once
+
+// summary.json (DESIGN.md §4), built from the stages' structs: nothing is read back from
+// another output's JSON. Also the quality warnings that only the whole trial can give.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "gaitkit/pipeline/trial_results.h"
+
+namespace gaitkit {
+
+// What summary.json records about where the trial came from.
+struct SummarySources {
+  std::filesystem::path subject, video, markers;  // markers: the markers.csv the fit read
+};
+
+// Warnings for a tracked fraction under 60 % and a fit RMS over 3 × the markers' sigma.
+std::vector<std::string> TrialQualityWarnings(const Subject& subject, double tracked_fraction,
+                                              double fit_rms_mm);
+
+// The summary object; `results` must hold the fit, gait and energy stages (and the track
+// stage for a video). `warnings` are all of the trial's, in stage order.
+nlohmann::json TrialSummaryJson(const TrialResults& results, const SummarySources& sources,
+                                double tracked_fraction,
+                                const std::vector<std::string>& warnings);
+
+}  // namespace gaitkit
