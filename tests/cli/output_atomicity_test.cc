@@ -205,10 +205,10 @@ TEST(OutputAtomicityTest, KilledRunLeavesTheOldFolderOrTheNewOne) {
     const Snapshot now = Take(out);
     if (now == old_state) continue;  // the old folder, untouched
     // Otherwise the whole new folder: every file, summary.json complete, the user's file kept.
-    EXPECT_EQ(Names(now), new_names) << "killed after " << delay_s << " s: a mix of files";
-    EXPECT_NO_THROW(nlohmann::json::parse(now["summary.json"])) << delay_s;
-    EXPECT_EQ(now["notes.txt"], old_state.at("notes.txt"));
-    EXPECT_NE(now["markers.csv"], old_state.at("markers.csv"));
+    ASSERT_EQ(Names(now), new_names) << "killed after " << delay_s << " s: a mix of files";
+    EXPECT_NO_THROW(nlohmann::json::parse(now.at("summary.json"))) << delay_s;
+    EXPECT_EQ(now.at("notes.txt"), old_state.at("notes.txt"));
+    EXPECT_NE(now.at("markers.csv"), old_state.at("markers.csv"));
     if (!was_killed) break;  // finished before the kill: later delays test nothing new
   }
   // At least two kills must have landed while the run was working, or nothing was tested.
