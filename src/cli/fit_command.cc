@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cli/command.h"
-#include "gaitkit/pipeline/marker_source.h"
+#include "gaitkit/io/marker_source.h"
 #include "gaitkit/pipeline/stage_runs.h"
 
 namespace gaitkit::cli {

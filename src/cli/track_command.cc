@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli/command.h"
-#include "gaitkit/pipeline/marker_source.h"
+#include "gaitkit/io/marker_source.h"
 #include "gaitkit/pipeline/stage_runs.h"
 #include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/util/error.h"

@@ -17,7 +17,7 @@
 #include "gaitkit/fit/planar_leg_model.h"
 #include "gaitkit/io/deeplabcut_csv.h"
 #include "gaitkit/io/dltdv_xypts.h"
-#include "gaitkit/pipeline/marker_source.h"
+#include "gaitkit/io/marker_source.h"
 #include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/source_paths.h"

@@ -2,6 +2,7 @@
 gaitkit_add_library(config
   SOURCES
     scene_config.cc
+    stage_models.cc
     subject.cc
   DEPS gaitkit::camera gaitkit::fit gaitkit::gait gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
        yaml-cpp)

@@ -1,2 +1,4 @@
 gaitkit_add_library(
-    fit SOURCES leg_fit.cc DEPS gaitkit::geometry gaitkit::util Ceres::ceres Eigen3::Eigen)
+    fit SOURCES leg_fit.cc
+    trial_fit.cc
+    DEPS gaitkit::track gaitkit::geometry gaitkit::util Ceres::ceres Eigen3::Eigen)

@@ -4,7 +4,10 @@ gaitkit_add_library(io
     csv_cells.cc
     deeplabcut_csv.cc
     dltdv_xypts.cc
+    fit_tables.cc
+    gait_tables.cc
+    marker_source.cc
     opensim_motion.cc
     point_mapping.cc
     trial_tables.cc
-  DEPS gaitkit::config gaitkit::util yaml-cpp)
+  DEPS gaitkit::config gaitkit::camera gaitkit::util yaml-cpp)

@@ -1,58 +1,25 @@
 #pragma once
 
-// The gait stage's outputs (DESIGN.md §4): strides.csv (one row per whole stride and leg),
-// cycles.csv (joint angles at 0-100 % of the stride, mean and SD per leg) and the summary.json
-// "gait" and "table1" objects. Values in file units (mm, s, Hz, deg); every column and key
-// names its unit.
+// The gait stage of a Subject: gait/trial_gait.h with the subject file's markers and
+// gait_events options, and its tables (io/gait_tables.h).
 
-#include <nlohmann/json.hpp>
-#include <string>
 #include <vector>
 
-#include "gaitkit/gait/cycle_normalization.h"
-#include "gaitkit/gait/stride_analysis.h"
-#include "gaitkit/gait/table1_row.h"
 #include "gaitkit/config/subject.h"
+#include "gaitkit/gait/trial_gait.h"
+#include "gaitkit/io/gait_tables.h"
 #include "gaitkit/pipeline/trial_fit.h"
-#include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {
 
-inline constexpr const char* kStridesCsvHeader =
-    "leg,stride,touchdown_s,liftoff_s,next_touchdown_s,stride_length_mm,stride_duration_s,"
-    "stride_frequency_hz,stance_s,swing_s,duty_factor,double_support_fraction,velocity_mm_s,"
-    "footprint_x_mm,next_footprint_x_mm";
-inline constexpr const char* kCyclesCsvHeader =
-    "cycle_percent,leg,hip_deg_mean,hip_deg_sd,knee_deg_mean,knee_deg_sd,ankle_deg_mean,"
-    "ankle_deg_sd,strides";
+inline GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
+                                  const std::vector<MarkerRow>* rows = nullptr) {
+  return GaitInputFromFit(subject.markers, fit, rows);
+}
 
-// The definitions every gait output states (DESIGN.md §2).
-extern const char* const kGaitDefinitions;
-
-// The gait analysis's input from a trial fit. With `rows` (the markers the fit used), a leg's
-// foot counts as observed in a frame where its most distal marker (highest chain frame) was
-// visible; without them every frame counts as observed.
-GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
-                           const std::vector<MarkerRow>* rows = nullptr);
-
-// The gait stage on a fitted trial with the subject's gait_events options. Its contacts, found
-// once on the levelled foot paths (GaitAnalysis::legs[l].contacts), are the ones every output
-// shows: joints.csv's `contact`, the overlay's phases, the strides. The fit is not changed.
-// `input`, when given, receives the gait input built from the fit (for NormaliseCycles).
-GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
-                              const TrialFit& fit, GaitInput* input = nullptr);
-// Each leg's contacts of a gait analysis, in the fit's leg order (for TrialJointRows).
-std::vector<ContactEvents> GaitContacts(const GaitAnalysis& analysis);
-
-std::string StridesCsv(const GaitAnalysis& analysis);
-std::string CyclesCsv(const std::vector<CycleCurves>& curves);
-
-// {"gait": {...}, "table1": {...}}: the summary.json objects, with _sd keys, stride counts,
-// the floor tilt, per-leg values and status, warnings and a "definitions" string. Unmeasured
-// values are null.
-nlohmann::json GaitSummaryJson(const GaitAnalysis& analysis, const Table1Row& table1);
-// The two objects on their own.
-nlohmann::json GaitJson(const GaitAnalysis& analysis);
-nlohmann::json Table1Json(const Table1Row& table1);
+inline GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
+                                     const TrialFit& fit, GaitInput* input = nullptr) {
+  return AnalyseTrialGait(subject.markers, subject.contact, rows, fit, input);
+}
 
 }  // namespace gaitkit

@@ -5,7 +5,7 @@
 
 #include "gaitkit/gait/cycle_normalization.h"
 #include "gaitkit/pipeline/gait_tables.h"
-#include "gaitkit/pipeline/overlay_video.h"
+#include "gaitkit/report/overlay_video.h"
 #include "gaitkit/util/error.h"
 
 namespace gaitkit {

@@ -13,7 +13,7 @@
 #include "gaitkit/config/subject.h"
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/io/trial_tables.h"
-#include "gaitkit/pipeline/marker_source.h"
+#include "gaitkit/io/marker_source.h"
 #include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/pipeline/trial_fit.h"
 

@@ -7,7 +7,7 @@
 
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/pipeline/gait_tables.h"
-#include "gaitkit/pipeline/marker_source.h"
+#include "gaitkit/io/marker_source.h"
 #include "gaitkit/pipeline/output_registry.h"
 #include "gaitkit/pipeline/trial_summary.h"
 #include "gaitkit/util/error.h"

@@ -1,6 +1,8 @@
 # What a user reads: the paper table (and later the overlay and report.html). One source per line.
 gaitkit_add_library(report
   SOURCES
+    overlay_video.cc
     paper_report.cc
     source_paper.cc
-  DEPS gaitkit::config gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util)
+  DEPS gaitkit::io gaitkit::config gaitkit::camera gaitkit::fit gaitkit::gait gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
+       ${OpenCV_LIBS})

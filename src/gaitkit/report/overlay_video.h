@@ -14,7 +14,7 @@
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/config/subject.h"
 #include "gaitkit/gait/contact_detection.h"
-#include "gaitkit/pipeline/trial_fit.h"
+#include "gaitkit/fit/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
 
 namespace gaitkit {

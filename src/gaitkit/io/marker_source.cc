@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/marker_source.h"
+#include "gaitkit/io/marker_source.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/trial_fit.h"
+#include "gaitkit/fit/trial_fit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,6 @@
 #include "gaitkit/fit/planar_leg_model.h"
 #include "gaitkit/geometry/planar_leg_ik.h"
 #include "gaitkit/util/error.h"
-#include "gaitkit/util/json_number.h"
-#include "gaitkit/util/stats.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
@@ -18,19 +16,6 @@ namespace {
 // The other leg's hip stands in for a hidden hip with this uncertainty (pelvic roll and yaw
 // move the two hips apart in the sagittal projection by about this much).
 constexpr double kOtherHipSigmaM = 1e-3;
-
-// The names of the three fitted links: the subject's leg segments in chain order (a subject
-// without a segment entry for a link gets the link's row name).
-std::vector<std::string> LinkNames(const Subject& subject) {
-  std::vector<std::string> names;
-  for (const SegmentSpec* s : LegSegments(subject)) names.push_back(s->name);
-  const PlanarLegFrames frames = PlanarLegFrames::FromChain(subject.chain);
-  for (int f : {frames.hip, frames.knee, frames.ankle}) {
-    if (static_cast<int>(names.size()) < 3) names.push_back(subject.chain.FrameName(f) + "_link");
-  }
-  names.resize(3);
-  return names;
-}
 
 // How a tag is mounted on its segment: the synth (synth/subject_shapes.cc, AddTag with
 // SceneGeometry::FrameAxisInPlane) and the robot lay the tag's x axis along the segment
@@ -50,22 +35,22 @@ double SegmentAngleInSagittal(double plane_angle_deg, double sign) {
 
 }  // namespace
 
-TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
+TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows,
                   const LegFitOptions& options) {
   TrialFit out;
   std::map<std::string, const MarkerSpec*> spec_of;
-  for (const MarkerSpec& m : subject.markers) spec_of[m.name] = &m;
+  for (const MarkerSpec& m : model.markers) spec_of[m.name] = &m;
   int frames = 0;
   for (const MarkerRow& r : rows) {
     Check(spec_of.count(r.marker), "markers: marker '" + r.marker + "' (frame " +
                                        std::to_string(r.frame) + ") is not in the subject file " +
-                                       subject.file);
+                                       model.source);
     // The row's own leg and joint columns must agree with the subject's marker set: a file
     // tracked with another marker layout would otherwise be fitted on the wrong joints.
     const MarkerSpec& spec = *spec_of.at(r.marker);
     Check((r.leg.empty() || r.leg == spec.leg) && (r.joint.empty() || r.joint == spec.joint),
           "markers: marker '" + r.marker + "' (frame " + std::to_string(r.frame) + ") is on leg '" +
-              r.leg + "', joint '" + r.joint + "'; the subject file " + subject.file +
+              r.leg + "', joint '" + r.joint + "'; the subject file " + model.source +
               " puts it on leg '" + spec.leg + "', joint '" + spec.joint + "'");
     Check(r.frame >= 0, "markers: negative frame number " + std::to_string(r.frame));
     frames = std::max(frames, r.frame + 1);
@@ -93,15 +78,15 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
     out.warnings.push_back("the markers barely move along the plane; direction taken as right");
   const double sign = out.right_to_left ? -1.0 : 1.0;
 
-  const int hip_frame = PlanarLegFrames::FromChain(subject.chain).hip;
+  const int hip_frame = PlanarLegFrames::FromChain(model.chain).hip;
   bool level_trunk_assumed = false;
-  for (const LegSpec& leg : subject.legs) {
+  for (const LegSpec& leg : model.legs) {
     LegObservations obs;
     obs.leg = leg.name;
     obs.time_s = out.time_s;
     std::vector<bool> own_hip(frames, false);
     std::string leg_markers;
-    for (const MarkerSpec& m : subject.markers) {
+    for (const MarkerSpec& m : model.markers) {
       if (m.leg == leg.name && m.frame != 0)
         leg_markers += (leg_markers.empty() ? "" : ", ") + m.name;
     }
@@ -123,7 +108,7 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
     Check(!obs.markers.empty(),
           "markers: leg '" + leg.name +
               "' has no visible marker in the whole trial (its markers: " +
-              (leg_markers.empty() ? std::string("none in ") + subject.file : leg_markers) +
+              (leg_markers.empty() ? std::string("none in ") + model.source : leg_markers) +
               "); nothing to fit it to");
     for (const MarkerRow& r : rows) {
       const MarkerSpec& spec = *spec_of.at(r.marker);
@@ -160,11 +145,11 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
       m.sigma_m = kOtherHipSigmaM;
       obs.markers.push_back(m);
     }
-    out.legs.push_back(FitLeg(subject.chain, obs, options));
+    out.legs.push_back(FitLeg(model.chain, obs, options));
     const LegFitResult& fitted = out.legs.back();
     for (int s = 0; s < 3; ++s) {
       if (!fitted.length_fitted[s] && options.fit_link_lengths) {
-        out.warnings.push_back("leg '" + leg.name + "': " + LinkNames(subject)[s] + " " +
+        out.warnings.push_back("leg '" + leg.name + "': " + model.link_names[s] + " " +
                                fitted.length_notes[s]);
       }
     }
@@ -178,46 +163,6 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
   }
   return out;
 }
-
-std::vector<JointRow> TrialJointRows(const TrialFit& fit,
-                                     const std::vector<ContactEvents>& contacts) {
-  Check(contacts.size() == fit.legs.size(), "joints.csv: one contact series per leg is needed");
-  std::vector<JointRow> rows;
-  for (std::size_t f = 0; f < fit.time_s.size(); ++f) {
-    for (std::size_t l = 0; l < fit.legs.size(); ++l) {
-      const LegFitResult& leg = fit.legs[l];
-      const double residual = leg.residual_m[f];
-      JointRow r{static_cast<int>(f),
-                 fit.time_s[f],
-                 leg.leg,
-                 leg.q[f][0] * kRadToDeg,
-                 leg.q[f][1] * kRadToDeg,
-                 leg.q[f][2] * kRadToDeg,
-                 leg.hip_m[f].x() * kMToMm,
-                 leg.hip_m[f].y() * kMToMm,
-                 leg.foot_m[f].x() * kMToMm,
-                 leg.foot_m[f].y() * kMToMm,
-                 static_cast<bool>(contacts[l].contact[f]),
-                 std::isnan(residual) ? std::nan("") : residual * kMToMm,
-                 static_cast<bool>(leg.bridged[f])};
-      r.hip_sd_deg = leg.q_sd[f][0] * kRadToDeg;
-      r.knee_sd_deg = leg.q_sd[f][1] * kRadToDeg;
-      r.ankle_sd_deg = leg.q_sd[f][2] * kRadToDeg;
-      rows.push_back(r);
-    }
-  }
-  return rows;
-}
-
-namespace {
-
-double MedianOf(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
 
 double TrialFrameRate(const TrialFit& fit) {
   return fit.time_s.size() > 1
@@ -235,16 +180,6 @@ double TrialFitRmsMm(const TrialFit& fit) {
   return total_n ? std::sqrt(total_sq / total_n) * kMToMm : 0.0;
 }
 
-nlohmann::json LinkLengthsJson(const Subject& subject, const LegFitResult& leg) {
-  const std::vector<std::string> names = LinkNames(subject);
-  nlohmann::json l;
-  for (int s = 0; s < 3; ++s) {
-    l["link_lengths_mm"][names[s]] = leg.link_lengths_m[s] * kMToMm;
-    l["link_lengths_sd_mm"][names[s]] = NumberOrNull(leg.link_lengths_sd_m[s] * kMToMm);
-  }
-  return l;
-}
-
 std::vector<JointAngleRange> JointAngleRanges(const TrialFit& fit) {
   std::vector<JointAngleRange> ranges;
   for (const LegFitResult& leg : fit.legs) {
@@ -256,54 +191,6 @@ std::vector<JointAngleRange> JointAngleRanges(const TrialFit& fit) {
     ranges.push_back({leg.leg, kmin, kmax, amin, amax});
   }
   return ranges;
-}
-
-nlohmann::json TrialFitJson(const Subject& subject, const TrialFit& fit) {
-  nlohmann::json j;
-  j["direction"] = fit.right_to_left ? "left" : "right";
-  j["frames"] = fit.time_s.size();
-  const char* joints[3] = {"hip", "knee", "ankle"};
-  const std::vector<std::string> names = LinkNames(subject);
-  for (const LegFitResult& leg : fit.legs) {
-    nlohmann::json l = LinkLengthsJson(subject, leg);
-    for (int s = 0; s < 3; ++s) {
-      l["link_lengths_status"][names[s]] =
-          leg.length_notes[s].empty() ? std::string("fitted") : leg.length_notes[s];
-    }
-    l["fit_rms_mm"] = leg.rms_m * kMToMm;
-    l["marker_residuals"] = leg.num_markers;
-    l["frame_residual_median_mm"] = NumberOrNull(leg.residual_median_m * kMToMm);
-    l["frames_with_high_residual"] = leg.high_residual_frames;
-    l["gross_errors_rejected"] = leg.rejected_markers.size();
-    int bridged = 0;
-    for (bool b : leg.bridged) bridged += b;
-    l["bridged_frames"] = bridged;
-    // The angles' typical sd on frames where every marker was seen, and inside gaps.
-    for (int q = 0; q < 3; ++q) {
-      std::vector<double> seen, gap;
-      for (std::size_t f = 0; f < leg.q_sd.size(); ++f) {
-        const double sd = leg.q_sd[f][q] * kRadToDeg;
-        if (std::isfinite(sd)) (leg.bridged[f] ? gap : seen).push_back(sd);
-      }
-      l["angle_sd_median_deg"][joints[q]] = {{"seen", NumberOrNull(MedianOf(seen))},
-                                             {"bridged", NumberOrNull(MedianOf(gap))}};
-    }
-    if (!leg.covariance_note.empty()) l["covariance"] = leg.covariance_note;
-    l["solver"] = {{"iterations", leg.iterations},
-                   {"converged", leg.converged},
-                   {"summary", leg.solver_summary}};
-    j["legs"][leg.leg] = l;
-  }
-  j["fit_rms_mm"] = TrialFitRmsMm(fit);
-  j["subject"] = subject.file;
-  j["warnings"] = fit.warnings;
-  j["units"] =
-      "lengths mm; joints.csv angles are the DH joint variables θ2-θ4 in degrees, *_sd_deg their "
-      "standard deviations; positions in the sagittal frame; fit_residual_mm is the frame's RMS "
-      "marker residual; fit_rms_mm is over every marker residual (per leg, and of both legs); "
-      "frames_with_high_residual: frames with a marker rejected as a gross error, or a frame "
-      "residual above 3× the leg's median frame residual (and above the marker sigma)";
-  return j;
 }
 
 }  // namespace gaitkit

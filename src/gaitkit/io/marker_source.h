@@ -2,7 +2,7 @@
 
 // Where `gaitkit fit` (and `run --markers`) gets its markers: our own markers.csv, or 2D
 // points from DeepLabCut or DLTdv (DESIGN.md §1, §3). The format is sniffed from the file's
-// first line; a mapping file (pipeline/point_mapping.h) says which column is which marker.
+// first line; a mapping file (io/point_mapping.h) says which column is which marker.
 // Pixel formats are mapped onto the walking plane exactly as `gaitkit track` does: each
 // marker at its leg's lateral offset (WalkingPlane::PixelToPlane), so an imported file and a
 // tracked one give the same plane coordinates for the same pixels.

@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/gait_tables.h"
+#include "gaitkit/io/gait_tables.h"
 
 #include <cmath>
 #include <cstdio>
@@ -60,51 +60,6 @@ const char* const kGaitDefinitions =
     "stride / its duration; means and SDs (n - 1) over whole strides of all legs, partial or "
     "unobserved strides dropped; table1 follows the source paper: step length = stride length, "
     "step frequency = stride frequency, step velocity = their product";
-
-GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
-                           const std::vector<MarkerRow>* rows) {
-  GaitInput in;
-  in.time_s = fit.time_s;
-  in.right_to_left = fit.right_to_left;
-  const int n = static_cast<int>(fit.time_s.size());
-  for (const LegFitResult& leg : fit.legs) {
-    LegTrack t;
-    t.name = leg.leg;
-    t.foot_m = leg.foot_m;
-    t.hip_m = leg.hip_m;
-    t.q_rad = leg.q;
-    if (rows) {
-      std::string distal;
-      int distal_frame = -1;
-      for (const MarkerSpec& m : subject.markers) {
-        if (m.leg == leg.leg && m.frame > distal_frame) distal_frame = m.frame, distal = m.name;
-      }
-      t.observed.assign(n, false);
-      for (const MarkerRow& r : *rows) {
-        if (r.marker == distal && r.visible && r.frame >= 0 && r.frame < n)
-          t.observed[r.frame] = true;
-      }
-    }
-    in.legs.push_back(std::move(t));
-  }
-  return in;
-}
-
-GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
-                              const TrialFit& fit, GaitInput* input) {
-  GaitOptions options;
-  options.contact = subject.contact;
-  GaitInput built = GaitInputFromFit(subject, fit, &rows);
-  GaitAnalysis gait = AnalyseGait(built, options);
-  if (input) *input = std::move(built);
-  return gait;
-}
-
-std::vector<ContactEvents> GaitContacts(const GaitAnalysis& analysis) {
-  std::vector<ContactEvents> contacts;
-  for (const LegGait& leg : analysis.legs) contacts.push_back(leg.contacts);
-  return contacts;
-}
 
 std::string StridesCsv(const GaitAnalysis& a) {
   std::string out = std::string(kStridesCsvHeader) + "\n";

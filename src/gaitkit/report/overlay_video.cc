@@ -1,4 +1,4 @@
-#include "gaitkit/pipeline/overlay_video.h"
+#include "gaitkit/report/overlay_video.h"
 
 #include <cmath>
 #include <cstdio>

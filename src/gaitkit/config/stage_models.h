@@ -1,0 +1,20 @@
+#pragma once
+
+// What each stage needs of the subject file, as the stage's own plain model struct, so the
+// stage layers (track/, fit/, gait/) need not know the Subject and config/ may sit above them.
+
+#include <string>
+#include <vector>
+
+#include "gaitkit/config/subject.h"
+#include "gaitkit/fit/trial_fit.h"
+
+namespace gaitkit {
+
+// The names of the three fitted links: the subject's leg segments in chain order (a subject
+// without a segment entry for a link gets the link's row name).
+std::vector<std::string> LinkNames(const Subject& subject);
+
+TrialFitModel TrialFitModelOf(const Subject& subject);
+
+}  // namespace gaitkit
