@@ -13,6 +13,7 @@ option(GAITKIT_WERROR "Treat compiler warnings as errors" OFF)
 option(GAITKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GAITKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITKIT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(GAITKIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 # Every dependency is a Debian package; scripts/install_deps.sh installs them.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +38,17 @@ if(GAITKIT_SANITIZE)
   target_compile_options(gaitkit_options INTERFACE -fsanitize=address,undefined
                                                    -fno-omit-frame-pointer)
   target_link_options(gaitkit_options INTERFACE -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # ASan's instrumentation at -O3 makes GCC 12 report -Wmaybe-uninitialized inside
+    # libstdc++'s std::regex and Eigen (false positives: GCC's manual warns that sanitizers
+    # may cause them); the plain build keeps the warning as an error.
+    target_compile_options(gaitkit_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
+endif()
+if(GAITKIT_FUZZ)
+  # Coverage instrumentation for every library the fuzz targets link; -fsanitize=fuzzer on
+  # the targets themselves (tests/fuzz/CMakeLists.txt).
+  target_compile_options(gaitkit_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 target_compile_definitions(gaitkit_options INTERFACE GAITKIT_VERSION="${PROJECT_VERSION}")
 # Absolute paths go into a generated header (gaitkit/source_paths.h), not the compile flags.
@@ -71,6 +83,9 @@ if(GAITKIT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(GAITKIT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(GAITKIT_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -16,6 +16,7 @@ GAITKIT_PACKAGES=(
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # bench/
   opencv-doc                         # OpenCV's sample chessboard photos (left*.jpg) + their calibration, for tests
+  clang libclang-rt-14-dev llvm      # libFuzzer targets of every text reader (scripts/fuzz.sh); llvm-symbolizer
 )
 
 missing=()

@@ -82,3 +82,18 @@ add_dependencies(run_cli_test gaitkit)
 gaitkit_add_test(tag_track_test
   SOURCES track/tag_marker_tracker_test.cc pipeline/track_tags_test.cc
   DEPS gaitkit::track gaitkit::pipeline nlohmann_json::nlohmann_json)
+gaitkit_add_test(fuzz_replay_test
+  SOURCES fuzz/fuzz_replay_test.cc
+  DEPS gaitkit::io gaitkit::config gaitkit::camera)
+add_test(NAME bad_input_corpus
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bad_input/run_bad_input.sh
+                 $<TARGET_FILE:gaitkit> ${PROJECT_SOURCE_DIR})
+set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600)
+gaitkit_add_test(independent_energy_test
+  SOURCES dynamics/independent_energy_test.cc
+  DEPS gaitkit::config gaitkit::synth gaitkit::geometry nlohmann_json::nlohmann_json)
+gaitkit_add_test(determinism_test
+  SOURCES pipeline/determinism_test.cc
+  DEPS gaitkit::pipeline)
+target_compile_definitions(determinism_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
+add_dependencies(determinism_test gaitkit)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/library_logging.h"
 #include "gaitkit/util/error.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,10 @@ int main(int argc, char** argv) {
   CLI::App app{"gaitkit: measure legged walking from video (dove and bird-leg robot)"};
   app.set_version_flag("--version", std::string("gaitkit ") + GAITKIT_VERSION);
   app.require_subcommand(1);
+  app.fallthrough();  // --verbose after the subcommand too
+  bool verbose = false;
+  app.add_flag("--verbose", verbose,
+               "Show the libraries' own log (FFmpeg, GStreamer, Ceres), normally hidden");
   Action action;
   for (const Command& command : commands) {
     CLI::App* sub = app.add_subcommand(command.name, command.summary);
@@ -27,6 +32,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);  // prints help, version or the usage error
     return code == 0 ? kExitOk : kExitBadUsage;
   }
+  SetLibraryLogging(argv[0], verbose);
   try {
     return action();
   } catch (const gaitkit::Error& e) {

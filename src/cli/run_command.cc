@@ -29,7 +29,8 @@ Command RunCommand() {
                             "Existing points instead of a video: markers.csv, DeepLabCut CSV or "
                             "DLTdv8 xypts CSV");
             sub->add_option("--mapping", *mapping, "Column mapping for DeepLabCut / DLTdv files");
-            sub->add_option("--fps", *fps, "Frame rate of imported points (frames/s)");
+            sub->add_option("--fps", *fps, "Frame rate of imported points (frames/s)")
+                ->check(CLI::PositiveNumber);
             sub->add_option("-o,--out", *out, "Output folder")->required();
             sub->add_flag("--force", o->force, "Overwrite existing outputs");
             sub->add_flag("--no-overlay", *no_overlay, "Do not write overlay.mp4");

@@ -73,10 +73,17 @@ TEST(BoardTest, WrongSpecsSayWhatIsExpected) {
 }
 
 TEST(BoardTest, BoardFilesParseAndNameTheBadKey) {
-  for (const char* name :
-       {"checkerboard_9x6_25mm.yaml", "charuco_5x7_30mm.yaml", "aprilgrid_6x6_30mm.yaml"}) {
+  // Each file's values, read back in the inline form (the files' own numbers).
+  const std::vector<std::pair<const char*, const char*>> files = {
+      {"checkerboard_9x6_25mm.yaml", "checkerboard:9x6:25"},
+      {"charuco_5x7_30mm.yaml", "charuco:5x7:30:22:DICT_4X4_50"},
+      {"aprilgrid_6x6_30mm.yaml", "aprilgrid:6x6:30:0.3:tag36h11"}};
+  for (const auto& [name, spec] : files) {
     const std::string path = std::string(GAITKIT_SOURCE_DIR) + "/calib/boards/" + name;
-    EXPECT_NO_THROW(ParseBoard(path)) << path;
+    Board board;
+    ASSERT_NO_THROW(board = ParseBoard(path)) << path;
+    EXPECT_EQ(board.Spec(), spec) << path;
+    EXPECT_EQ(board.margin_mm, 10) << path;
   }
   const auto dir = TempDir("files");
   const std::string bad = (dir / "bad.yaml").string();

@@ -1,11 +1,14 @@
 #pragma once
 
-// A fresh folder for one test process's files, removed when the process ends. The process
-// id keeps parallel runs (ctest -j, two checkouts) apart.
+// A fresh folder for one test's files, removed when the process ends. mkdtemp makes the
+// name unique, so parallel runs (ctest -j, two checkouts, two machines sharing /tmp) never
+// clear each other's files; nothing is deleted before use.
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,10 +23,12 @@ inline std::filesystem::path TempDir(const std::string& name) {
     }
   };
   static Cleanup cleanup;
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("gaitkit_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / ("gaitkit_" + name + "_XXXXXX")).string();
+  if (mkdtemp(pattern.data()) == nullptr) {
+    throw std::runtime_error("mkdtemp " + pattern + " failed");
+  }
+  const std::filesystem::path dir = pattern;
   cleanup.dirs.push_back(dir);
   return dir;
 }

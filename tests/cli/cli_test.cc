@@ -14,6 +14,7 @@
 
 #include "cli/run_gaitkit.h"
 #include "gaitkit/source_paths.h"
+#include "camera/temp_dir.h"
 
 namespace {
 
@@ -53,7 +54,8 @@ TEST(CliTest, BadInputExitsOneAndNamesTheFile) {
 TEST(CliTest, SynthReportsBadScenes) {
   EXPECT_EQ(Gaitkit("synth --help").code, 0);
   EXPECT_EQ(Gaitkit("synth --scene x.yaml").code, 2);  // -o is required
-  const CommandResult missing = Gaitkit("synth --scene /nonexistent/scene.yaml -o /tmp/gk_none");
+  const CommandResult missing = Gaitkit("synth --scene /nonexistent/scene.yaml -o " +
+                                               (gaitkit::testing::TempDir("cli_none") / "out").string());
   EXPECT_EQ(missing.code, 1);
   EXPECT_THAT(missing.out, HasSubstr("/nonexistent/scene.yaml: file not found"));
 }
@@ -62,7 +64,7 @@ TEST(CliTest, SynthReportsBadScenes) {
 // board views, the walking plane on its plane image, track the video, fit the legs.
 TEST(CliTest, CalibrateThenTrackTheDoveSample) {
   const std::string sample = std::string(GAITKIT_SOURCE_DIR) + "/sample_videos/dove_slow";
-  const std::string dir = ::testing::TempDir() + "/gaitkit_cli_track";
+  const std::string dir = gaitkit::testing::TempDir("cli_track").string();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::string views;

@@ -16,6 +16,7 @@
 #include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
 #include "pipeline/truth_point_files.h"
+#include "camera/temp_dir.h"
 
 namespace {
 
@@ -30,7 +31,7 @@ const std::string kCalibration = " --camera " + kSource + "/calib/sample_camera.
                                  kSource + "/calib/sample_plane.yaml";
 
 fs::path Dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("gaitkit_fit_import_" + name);
+  const fs::path dir = gaitkit::testing::TempDir("fit_import_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

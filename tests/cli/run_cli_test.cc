@@ -20,6 +20,7 @@
 
 #include "cli/run_gaitkit.h"
 #include "gaitkit/source_paths.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -59,7 +60,7 @@ class RunEndToEndTest : public ::testing::TestWithParam<Case> {};
 TEST_P(RunEndToEndTest, MatchesTheTruth) {
   const Case& c = GetParam();
   const fs::path root = GAITKIT_SOURCE_DIR;
-  const fs::path work = fs::temp_directory_path() / ("gaitkit_run_" + std::string(c.name));
+  const fs::path work = gaitkit::testing::TempDir("run_" + std::string(c.name));
   fs::remove_all(work);
   fs::create_directories(work);
   fs::path data = root / "sample_videos" / c.name, camera = data / "camera.yaml",
@@ -159,7 +160,7 @@ TEST_P(RunEndToEndTest, MatchesTheTruth) {
 // is written in either case.
 TEST(RunCliTest, BadUsageAndBadInputWriteNothing) {
   const fs::path root = GAITKIT_SOURCE_DIR;
-  const fs::path out = fs::temp_directory_path() / "gaitkit_run_bad";
+  const fs::path out = gaitkit::testing::TempDir("run_bad") / "out";
   fs::remove_all(out);
   const std::string subject = (root / "pipelines/dove.yaml").string();
   const fs::path sample = root / "sample_videos/dove_slow";

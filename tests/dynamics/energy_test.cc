@@ -113,7 +113,10 @@ TEST(EnergyTest, UnforcedSwingConservesEnergy) {
   qd << 1.0, -2.0, 3.0;
   const double e0 = energy(q, qd);
   const double dt = 1e-4;
-  double kinetic_seen = 0;
+  // How far gravity changed the joint rates from their start: an unforced leg whose
+  // accelerations came out zero would keep qd and "conserve" energy trivially.
+  const Eigen::VectorXd qd0 = qd;
+  double rate_change = 0;
   for (int step = 0; step < 10000; ++step) {
     const Eigen::VectorXd k1q = qd, k1v = accel(q, qd);
     const Eigen::VectorXd k2q = qd + 0.5 * dt * k1v, k2v = accel(q + 0.5 * dt * k1q, k2q);
@@ -121,9 +124,11 @@ TEST(EnergyTest, UnforcedSwingConservesEnergy) {
     const Eigen::VectorXd k4q = qd + dt * k3v, k4v = accel(q + dt * k3q, k4q);
     q += dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
     qd += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    kinetic_seen = std::max(kinetic_seen, qd.norm());
+    rate_change = std::max(rate_change, (qd - qd0).norm());
   }
-  EXPECT_GT(kinetic_seen, 1.0);  // the leg really swung
+  // The rates start at |qd| = 3.7 rad/s; gravity on the swinging leg must move them by more
+  // than 1 rad/s within the second (a leg that really swings reverses its rates).
+  EXPECT_GT(rate_change, 1.0);
   EXPECT_NEAR(energy(q, qd), e0, 1e-8 * std::abs(e0) + 1e-12);
 }
 

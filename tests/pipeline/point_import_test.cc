@@ -23,6 +23,7 @@
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "pipeline/truth_point_files.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -33,7 +34,7 @@ fs::path Source(const std::string& relative) { return fs::path(GAITKIT_SOURCE_DI
 fs::path Data(const std::string& name) { return Source("tests/data/import") / name; }
 
 fs::path Temp(const std::string& name, const std::string& text) {
-  const fs::path path = fs::path(::testing::TempDir()) / ("gaitkit_import_" + name);
+  const fs::path path = gaitkit::testing::TempDir("import") / name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -21,6 +21,7 @@
 #include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -121,7 +122,7 @@ TEST(SampleFitTest, DoveSlow) { FitSample("dove_slow", "dove.yaml"); }
 TEST(SampleFitTest, DoveModerate) { FitSample("dove_moderate", "dove.yaml"); }
 
 TEST(SampleFitTest, MarkersCsvErrorsNameFileAndLine) {
-  const fs::path path = fs::temp_directory_path() / "gaitkit_bad_markers.csv";
+  const fs::path path = gaitkit::testing::TempDir("bad_markers") / "markers.csv";
   std::ofstream(path) << kMarkersCsvHeader << "\n0,0.0,hip_L,left,hip,1,2,abc,4,1,1\n";
   try {
     ReadMarkersCsv(path);

@@ -18,6 +18,7 @@
 #include "gaitkit/pipeline/synth_run.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/source_paths.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -54,7 +55,7 @@ std::vector<bool> TruthContact(const fs::path& path, const std::string& leg) {
 }
 
 void FitScene(const SceneCase& c) {
-  const fs::path dir = fs::temp_directory_path() / ("gaitkit_scene_fit_" + c.name);
+  const fs::path dir = gaitkit::testing::TempDir("scene_fit_" + c.name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string subject_path =

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "gaitkit/util/error.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -34,7 +35,7 @@ std::string SceneText(const std::string& gait_line = "preset: slow") {
 }
 
 fs::path WriteScene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("gaitkit_synth_" + name);
+  const fs::path dir = gaitkit::testing::TempDir("synth_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "scene.yaml") << text;

@@ -15,6 +15,7 @@
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -67,7 +68,7 @@ TEST(TrackRunTest, BadVideosGetClearErrors) {
   const WalkingPlane plane = testing::TruthPlane(SampleDir("dove_slow"));
   TrackReport report;
   // Half of an mp4 (its index is at the end): it cannot be opened.
-  const fs::path truncated = fs::temp_directory_path() / "gaitkit_truncated.mp4";
+  const fs::path truncated = gaitkit::testing::TempDir("truncated") / "video.mp4";
   {
     std::ifstream in(SampleDir("dove_slow") / "video.mp4", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});

@@ -21,6 +21,7 @@
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -217,7 +218,7 @@ TEST(TrackTagsTest, MixedSubjectTracksTagsAndDotsAndWritesTheAngleColumn) {
   TrackReport report;
   const std::vector<MarkerRow> tags_only =
       TrackVideo(robot, plane, RobotDir() / "video.mp4", &report);
-  const fs::path out = fs::temp_directory_path() / "gaitkit_track_tags_mixed";
+  const fs::path out = gaitkit::testing::TempDir("track_tags_mixed") / "out";
   fs::remove_all(out);
   const TrackReport mixed_report = RunTrack(mixed, plane, RobotDir() / "video.mp4", out, false);
   ASSERT_FALSE(mixed_report.warnings.empty());

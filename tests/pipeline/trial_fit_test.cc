@@ -15,6 +15,7 @@
 #include "fit_truth.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -29,7 +30,7 @@ fs::path Pipelines(const std::string& name) {
 }
 
 TEST(TrialFitTest, DoveSlowTruthMarkers) {
-  const fs::path out = fs::temp_directory_path() / "gaitkit_trial_fit";
+  const fs::path out = gaitkit::testing::TempDir("trial_fit") / "out";
   fs::remove_all(out);
   const TrialFit fit = RunFit(LoadSubject(Pipelines("dove.yaml")),
                               Sample("dove_slow") / "truth_markers.csv", out, false);

@@ -19,6 +19,7 @@
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -29,7 +30,7 @@ using ::testing::HasSubstr;
 // Per process: ctest runs each test in its own process, two at a time.
 fs::path TempDir(const std::string& name) {
   const fs::path dir =
-      fs::temp_directory_path() / ("gaitkit_color_" + name + "_" + std::to_string(getpid()));
+      gaitkit::testing::TempDir("color_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "gaitkit/util/error.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -18,7 +19,7 @@ std::string Read(const std::filesystem::path& path) {
 }
 
 TEST(AtomicFileTest, WritesRefusesOverwriteAndLeavesNoTemporary) {
-  const auto dir = std::filesystem::temp_directory_path() / "gaitkit_atomic_test";
+  const auto dir = gaitkit::testing::TempDir("atomic_test");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto path = dir / "out.json";

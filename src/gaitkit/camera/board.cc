@@ -128,7 +128,17 @@ void Board::Check() const {
   const auto require = [&](bool ok, const std::string& what) {
     if (!ok) throw Error(where + ": " + what);
   };
-  require(margin_mm >= 0, "margin_mm must be >= 0");
+  require(margin_mm >= 0 && margin_mm <= 1e4, "margin_mm must be from 0 to 10000 mm");
+  // Bounds before anything is allocated: a board drawn or detected is cols x rows cells, so
+  // 100000x99999 would ask for gigabytes. No printable target has more than 200 a side, nor
+  // cells above 10 m.
+  constexpr int kMaxCells = 200;
+  require(cols <= kMaxCells && rows <= kMaxCells,
+          "expected at most " + std::to_string(kMaxCells) + " columns and rows, got " +
+              std::to_string(cols) + "x" + std::to_string(rows));
+  for (double size_mm : {square_mm, marker_mm, tag_mm}) {
+    require(!(size_mm > 1e4), "expected cell, marker and tag sizes up to 10000 mm");
+  }
   switch (type) {
     case BoardType::kCheckerboard:
       // findChessboardCornersSB needs at least 3 inner corners each way to fit its grid.

@@ -1,11 +1,13 @@
 #include "gaitkit/camera/camera_file.h"
 
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <opencv2/core.hpp>
 
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/input_limits.h"
 
 namespace gaitkit {
 
@@ -70,6 +72,7 @@ void WriteCameraFile(const std::string& path, const IntrinsicCalibration& calibr
 
 cv::FileStorage OpenFileStorage(const std::string& path) {
   Check(std::filesystem::exists(path), path + ": file not found");
+  CheckFileSize(path, kMaxYamlFileBytes, "calibration file");
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
@@ -80,28 +83,79 @@ cv::FileStorage OpenFileStorage(const std::string& path) {
   return fs;
 }
 
+cv::Mat ReadNumbers(const cv::FileStorage& fs, const std::string& path, const std::string& key,
+                    bool required) {
+  const cv::FileNode node = fs[key];
+  const std::string where = path + ": " + key + ": ";
+  if (node.empty() || node.isNone()) {
+    Check(!required, path + ": missing key '" + key + "'");
+    return cv::Mat();
+  }
+  constexpr int kMaxValues = 10000;
+  auto value_of = [&](const cv::FileNode& item, int i) {
+    Check(item.isReal() || item.isInt(),
+          where + "value " + std::to_string(i + 1) + ": expected a number");
+    const double v = static_cast<double>(item);
+    Check(std::isfinite(v), where + "value " + std::to_string(i + 1) +
+                                ": expected a finite number, got " + std::to_string(v));
+    return v;
+  };
+  if (node.isReal() || node.isInt()) return cv::Mat(1, 1, CV_64F, cv::Scalar(value_of(node, 0)));
+  cv::FileNode data = node;
+  int rows = 0, cols = 1;
+  if (node.isMap()) {
+    const cv::FileNode r = node["rows"], c = node["cols"];
+    data = node["data"];
+    Check(r.isInt() && c.isInt() && data.isSeq(),
+          where + "expected a matrix (!!opencv-matrix with integer rows, cols and a data list)");
+    rows = static_cast<int>(r), cols = static_cast<int>(c);
+    Check(rows >= 1 && cols >= 1 && rows <= kMaxValues && cols <= kMaxValues &&
+              static_cast<long long>(rows) * cols <= kMaxValues,
+          where + "expected rows and cols from 1 with at most " + std::to_string(kMaxValues) +
+              " values, got " + std::to_string(rows) + "x" + std::to_string(cols));
+    Check(static_cast<long long>(data.size()) == static_cast<long long>(rows) * cols,
+          where + "rows x cols is " + std::to_string(rows) + "x" + std::to_string(cols) + " = " +
+              std::to_string(static_cast<long long>(rows) * cols) + " values, but data has " +
+              std::to_string(data.size()));
+  } else {
+    Check(node.isSeq(), where + "expected a matrix or a list of numbers");
+    Check(node.size() >= 1 && node.size() <= static_cast<std::size_t>(kMaxValues),
+          where + "expected 1 to " + std::to_string(kMaxValues) + " numbers, got " +
+              std::to_string(node.size()));
+    rows = static_cast<int>(node.size());
+  }
+  cv::Mat m(rows, cols, CV_64F);
+  int i = 0;
+  for (cv::FileNodeIterator it = data.begin(); it != data.end(); ++it, ++i) {
+    m.at<double>(i / cols, i % cols) = value_of(*it, i);
+  }
+  return m;
+}
+
+int ReadInteger(const cv::FileStorage& fs, const std::string& path, const std::string& key, int lo,
+                int hi) {
+  const cv::FileNode node = fs[key];
+  Check(!node.empty() && !node.isNone(), path + ": missing key '" + key + "'");
+  Check(node.isInt() && static_cast<int>(node) >= lo && static_cast<int>(node) <= hi,
+        path + ": " + key + ": expected an integer from " + std::to_string(lo) + " to " +
+            std::to_string(hi));
+  return static_cast<int>(node);
+}
+
 CameraModel ReadCameraFile(const std::string& path) {
   cv::FileStorage fs = OpenFileStorage(path);
-  const auto require = [&](const char* key) {
-    cv::FileNode node = fs[key];
-    Check(!node.empty() && !node.isNone(), path + ": missing key '" + std::string(key) + "'");
-    return node;
-  };
   CameraModel camera;
   try {
-    camera.width_px = static_cast<int>(require("image_width"));
-    camera.height_px = static_cast<int>(require("image_height"));
-    cv::Mat k, d;
-    require("camera_matrix") >> k;
+    camera.width_px = ReadInteger(fs, path, "image_width", 1, 100000);
+    camera.height_px = ReadInteger(fs, path, "image_height", 1, 100000);
+    cv::Mat k = ReadNumbers(fs, path, "camera_matrix");
+    cv::Mat d = ReadNumbers(fs, path, "distortion_coefficients");
     Check(k.rows == 3 && k.cols == 3, path + ": camera_matrix must be a 3x3 matrix");
-    k.convertTo(k, CV_64F);
     camera.fx = k.at<double>(0, 0);
     camera.fy = k.at<double>(1, 1);
     camera.cx = k.at<double>(0, 2);
     camera.cy = k.at<double>(1, 2);
     Check(k.at<double>(0, 1) == 0, path + ": camera_matrix has a skew term; expected 0");
-    require("distortion_coefficients") >> d;
-    d.convertTo(d, CV_64F);
     d = d.reshape(1, static_cast<int>(d.total()));
     Check(d.total() >= 4, path + ": distortion_coefficients needs 4 or 5 values (k1 k2 p1 p2 k3)");
     for (int i = 0; i < std::min<int>(5, static_cast<int>(d.total())); ++i) {

@@ -266,25 +266,18 @@ void WritePlaneFile(const std::string& path, const WalkingPlane& plane, bool ove
 WalkingPlane ReadPlaneFile(const std::string& path) {
   cv::FileStorage fs = OpenFileStorage(path);
   const auto vector3 = [&](const char* key) {
-    cv::Mat m;
-    cv::FileNode node = fs[key];
-    Check(!node.empty() && !node.isNone(), path + ": missing key '" + std::string(key) + "'");
-    node >> m;
+    const cv::Mat m = ReadNumbers(fs, path, key);  // finite, shape checked
     Check(m.total() == 3, path + ": " + key + " must have 3 values");
-    m.convertTo(m, CV_64F);
     return m.reshape(1, 3);
   };
   WalkingPlane plane;
   try {
-    plane.camera.width_px = static_cast<int>(fs["image_width"]);
-    plane.camera.height_px = static_cast<int>(fs["image_height"]);
-    cv::Mat k, d;
-    fs["camera_matrix"] >> k;
-    fs["distortion_coefficients"] >> d;
+    plane.camera.width_px = ReadInteger(fs, path, "image_width", 1, 100000);
+    plane.camera.height_px = ReadInteger(fs, path, "image_height", 1, 100000);
+    const cv::Mat k = ReadNumbers(fs, path, "camera_matrix");
+    cv::Mat d = ReadNumbers(fs, path, "distortion_coefficients");
     Check(k.rows == 3 && k.cols == 3, path + ": camera_matrix must be a 3x3 matrix");
     Check(d.total() >= 4, path + ": distortion_coefficients needs 4 or 5 values");
-    k.convertTo(k, CV_64F);
-    d.convertTo(d, CV_64F);
     d = d.reshape(1, static_cast<int>(d.total()));
     plane.camera.fx = k.at<double>(0, 0);
     plane.camera.fy = k.at<double>(1, 1);

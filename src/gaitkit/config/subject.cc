@@ -303,7 +303,7 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
     if (auto v = g->Optional("speed_off_mm_s"))
       c.speed_off_m_s = v->PositiveNumber("a speed in mm/s, > 0") * kMmToM;
     if (auto v = g->Optional("min_phase_s"))
-      c.min_phase_s = v->PositiveNumber("a duration in s, > 0");
+      c.min_phase_s = v->NumberIn(1e-6, 10, "a duration in s (a walking phase lasts < 10 s)");
     if (auto v = g->Optional("floor_percentile")) {
       c.floor_percentile = v->Number("a fraction in [0, 1)");
       if (c.floor_percentile < 0 || c.floor_percentile >= 1)
@@ -374,6 +374,14 @@ Subject ParseSubject(const std::string& yaml_text, const std::string& source) {
     }
   }
   if (s.segments.empty()) root["segments"].Fail("expected at least one segment");
+  // Every link of the leg carries a segment: a segment line deleted by mistake would drop its
+  // mass and inertia from the energy without a word.
+  for (int f = 1; f < s.chain.NumFrames(); ++f) {
+    if (s.chain.LinkLength(f) <= 0 || frames_used.count(s.chain.FrameName(f))) continue;
+    root["segments"].Fail("no segment on frame '" + s.chain.FrameName(f) + "' (the " +
+                          std::to_string(s.chain.LinkLength(f) * kMToMm) +
+                          " mm link after it); expected one segment per link of the chain");
+  }
 
   names.clear();
   for (const YamlReader& item : root["legs"].Items()) {
@@ -394,7 +402,8 @@ Subject ParseSubject(const std::string& yaml_text, const std::string& source) {
   if (auto metabolic = root.Optional("metabolic")) {
     metabolic->CheckKeys({"cost_coefficient_j_per_n"});
     s.cost_coefficient_j_per_n =
-        (*metabolic)["cost_coefficient_j_per_n"].PositiveNumber("a cost coefficient in J/N, > 0");
+        (*metabolic)["cost_coefficient_j_per_n"].NumberIn(
+            1e-6, 10, "a cost coefficient in J/N (quail: 0.225)");
   }
   ParseStageOptions(root, &s);
   return s;

@@ -139,7 +139,16 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
       q_series[s].assign(n, mid);
     }
   }
-  std::vector<Eigen::Vector3d> q(n);
+  // The frames' parameter blocks (angles, then hips) live in one buffer in frame order.
+  // Ceres orders part of its work by the blocks' addresses (the covariance's columns), so
+  // separate heap allocations, placed wherever the heap's state (and so other threads'
+  // timing) puts them, changed the standard deviations in their 16th digit from run to run.
+  std::vector<double> frame_blocks(5 * static_cast<std::size_t>(n), 0.0);
+  std::vector<Eigen::Map<Eigen::Vector3d>> q;
+  std::vector<Eigen::Map<Eigen::Vector2d>> hip;
+  q.reserve(n), hip.reserve(n);
+  for (int k = 0; k < n; ++k) q.emplace_back(frame_blocks.data() + 3 * k);
+  for (int k = 0; k < n; ++k) hip.emplace_back(frame_blocks.data() + 3 * n + 2 * k);
   for (int k = 0; k < n; ++k) {
     const double a1 =
         std::isnan(absolute[0][k]) ? leg.hip_offset_rad + q_series[0][k] : absolute[0][k];
@@ -177,7 +186,6 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
     FillGaps(&hip_x);
     FillGaps(&hip_y);
   }
-  std::vector<Eigen::Vector2d> hip(n);
   for (int k = 0; k < n; ++k) hip[k] = Eigen::Vector2d(hip_x[k], hip_y[k]);
 
   // --- The problem -----------------------------------------------------------------------------
@@ -321,8 +329,8 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
   result.iterations = iterations;
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.solver_summary = summary.BriefReport();
-  result.q = q;
-  result.hip_m = hip;
+  result.q.assign(q.begin(), q.end());
+  result.hip_m.assign(hip.begin(), hip.end());
   result.bridged.assign(n, false);
   result.residual_m.assign(n, kNaN);
 

@@ -39,7 +39,10 @@ class Clip {
   // Frames within `margin` of time t were all observed.
   bool Observed(const std::vector<bool>& observed, double t, int margin) const {
     if (observed.empty()) return true;
-    const double u = (t - time_s_.front()) / dt_;
+    // Clamped before the int casts: a time far outside the clip (markers at 1e300) would
+    // overflow them and index outside `observed`.
+    const double u = std::clamp((t - time_s_.front()) / dt_, -1.0 - margin, n_ + 1.0 + margin);
+    if (!std::isfinite(u)) return false;
     const int a = std::max(0, static_cast<int>(std::floor(u)) - margin + 1);
     const int b = std::min(n_ - 1, static_cast<int>(std::ceil(u)) + margin - 1);
     for (int k = std::min(a, b); k <= b; ++k) {

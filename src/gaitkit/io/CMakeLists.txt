@@ -2,6 +2,7 @@
 gaitkit_add_library(io
   SOURCES
     csv_cells.cc
+    markers_csv_reader.cc
     deeplabcut_csv.cc
     dltdv_xypts.cc
     opensim_motion.cc

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/input_limits.h"
 
 namespace gaitkit {
 
@@ -39,9 +40,11 @@ std::vector<CsvLine> ReadCsvLines(const std::filesystem::path& path) {
   Check(std::filesystem::exists(path), path.string() + ": file not found");
   std::ifstream in(path, std::ios::binary);
   Check(static_cast<bool>(in), path.string() + ": cannot be read");
+  CheckFileSize(path, kMaxCsvFileBytes, "CSV file");
   std::vector<CsvLine> lines;
   std::string text;
   for (int number = 1; std::getline(in, text); ++number) {
+    Check(number < std::numeric_limits<int>::max(), path.string() + ": too many lines");
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (number == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 BOM
     if (text.find_first_not_of(" \t") == std::string::npos) continue;

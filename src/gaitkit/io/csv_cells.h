@@ -16,8 +16,10 @@ struct CsvLine {
   std::vector<std::string> cells;
 };
 
-// Every non-blank line of the file (trailing '\r' stripped), split into cells. Throws Error
-// naming the file when it cannot be read, and the line for an unterminated quote.
+// Every non-blank line of the file (trailing '\r' and a leading UTF-8 BOM stripped), split
+// into cells: the one CSV reader of every CSV input. Throws Error naming the file when it
+// cannot be read or is larger than kMaxCsvFileBytes (util/input_limits.h), and the line for
+// an unterminated quote.
 std::vector<CsvLine> ReadCsvLines(const std::filesystem::path& path);
 
 // One line split at commas outside double quotes; "" inside quotes is a literal quote.

@@ -7,6 +7,7 @@
 
 #include "gaitkit/io/csv_cells.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/input_limits.h"
 
 namespace gaitkit {
 namespace {
@@ -58,8 +59,12 @@ int FrameOf(const CsvLine& line, std::size_t index_columns, const std::filesyste
     while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
     digits = stem.substr(begin, end - begin + 1);
   }
-  if (digits.size() > 9) throw Error(where + expected);
-  return std::stoi(digits);
+  const std::string beyond = "expected a frame from 0 to " + std::to_string(kMaxFrameIndex) +
+                             ", got " + QuoteForMessage(cell);
+  if (digits.size() > 9) throw Error(where + beyond);
+  const int frame = std::stoi(digits);
+  if (frame > kMaxFrameIndex) throw Error(where + beyond);
+  return frame;
 }
 
 struct Group {
@@ -221,6 +226,14 @@ PixelPoints ReadDeepLabCutCsv(const std::filesystem::path& path, const DeepLabCu
       PixelSample s;
       s.u_px = CsvNumber(line.cells[g.x], path, line.number, g.x + 1, g.bodypart + " x");
       s.v_px = CsvNumber(line.cells[g.y], path, line.number, g.y + 1, g.bodypart + " y");
+      CheckMagnitude(s.u_px, kMaxAbsPixel,
+                     Where(path, line.number) + "column " + std::to_string(g.x + 1) + " (" +
+                         g.bodypart + " x)",
+                     "a pixel coordinate");
+      CheckMagnitude(s.v_px, kMaxAbsPixel,
+                     Where(path, line.number) + "column " + std::to_string(g.y + 1) + " (" +
+                         g.bodypart + " y)",
+                     "a pixel coordinate");
       if (g.likelihood >= 0) {
         s.likelihood = CsvNumber(line.cells[g.likelihood], path, line.number, g.likelihood + 1,
                                  g.bodypart + " likelihood");

@@ -1,11 +1,13 @@
 #include "gaitkit/io/dltdv_xypts.h"
 
 #include <algorithm>
-#include <regex>
+#include <cctype>
+#include <optional>
 #include <set>
 
 #include "gaitkit/io/csv_cells.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/input_limits.h"
 
 namespace gaitkit {
 namespace {
@@ -19,6 +21,26 @@ struct Column {
   int camera = 0;
   char axis = 'X';
 };
+
+// "<point>_cam<digits>_<X|Y>" with a non-empty point name, as DLTdv names its columns;
+// nullopt otherwise. (Hand-parsed: std::regex costs a false -Wmaybe-uninitialized under
+// GCC 12's ASan at -O3 and recursion depth on long cells.)
+std::optional<Column> ParseColumn(const std::string& cell) {
+  if (cell.size() < 8) return std::nullopt;
+  const char axis = cell.back();
+  if ((axis != 'X' && axis != 'Y') || cell[cell.size() - 2] != '_') return std::nullopt;
+  std::size_t end = cell.size() - 2;  // one past the camera's digits
+  std::size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(cell[begin - 1]))) --begin;
+  if (begin == end || end - begin > 6 || begin < 5 || cell.compare(begin - 4, 4, "_cam") != 0) {
+    return std::nullopt;
+  }
+  Column column;
+  column.point = cell.substr(0, begin - 4);
+  column.camera = std::stoi(cell.substr(begin, end - begin));
+  column.axis = axis;
+  return column;
+}
 
 }  // namespace
 
@@ -35,18 +57,17 @@ PixelPoints ReadDltdvXypts(const std::filesystem::path& path, const DltdvOptions
   Check(!lines.empty(), path.string() + ": empty file");
   const CsvLine& header = lines[0];
   Check(header.number == 1, Where(path, header.number) + "expected the header on line 1");
-  static const std::regex kColumn(R"((.+)_cam([0-9]+)_([XY]))");
   std::vector<Column> columns;
   for (std::size_t c = 0; c < header.cells.size(); ++c) {
-    std::smatch m;
     std::string cell = header.cells[c];
     cell.erase(0, cell.find_first_not_of(' '));
     cell.erase(cell.find_last_not_of(' ') + 1);
-    Check(std::regex_match(cell, m, kColumn),
+    const std::optional<Column> column = ParseColumn(cell);
+    Check(column.has_value(),
           Where(path, 1) + "column " + std::to_string(c + 1) +
               ": expected a DLTdv xypts column like 'pt1_cam1_X' (ptN_camM_X or _Y), got " +
               QuoteForMessage(cell));
-    columns.push_back({m[1].str(), std::stoi(m[2].str()), m[3].str()[0]});
+    columns.push_back(*column);
   }
   // X then Y of one point and camera; every point with the same cameras.
   std::vector<std::string> points;
@@ -99,12 +120,22 @@ PixelPoints ReadDltdvXypts(const std::filesystem::path& path, const DltdvOptions
           Where(path, line.number) + "expected " + std::to_string(columns.size()) +
               " cells, as in the header, got " + std::to_string(line.cells.size()));
     // One line per frame from line 2 on; a blank line would still be a frame.
+    Check(line.number - 2 <= kMaxFrameIndex,
+          Where(path, line.number) + "frame " + std::to_string(line.number - 2) +
+              " is beyond the " + std::to_string(kMaxFrameIndex) +
+              " frames a trial may have (one line per frame)");
     out.frames.push_back(line.number - 2);
     out.lines.push_back(line.number);
     for (std::size_t p = 0; p < points.size(); ++p) {
       const int cx = x_column[p], cy = cx + 1;
       const double x = CsvNumber(line.cells[cx], path, line.number, cx + 1, header.cells[cx]);
       const double y = CsvNumber(line.cells[cy], path, line.number, cy + 1, header.cells[cy]);
+      CheckMagnitude(x, kMaxAbsPixel, Where(path, line.number) + "column " +
+                                          std::to_string(cx + 1) + " (" + header.cells[cx] + ")",
+                     "a pixel coordinate");
+      CheckMagnitude(y, kMaxAbsPixel, Where(path, line.number) + "column " +
+                                          std::to_string(cy + 1) + " (" + header.cells[cy] + ")",
+                     "a pixel coordinate");
       PixelSample s;
       if (x == x && y == y) {
         s.u_px = x - 1;

@@ -56,9 +56,14 @@ std::string MarkersCsv(const std::vector<MarkerRow>& rows);
 std::string JointsCsv(const std::vector<JointRow>& rows, bool with_sd = false);
 
 // Reads our own markers.csv (or a synth truth_markers.csv), with or without the trailing
-// angle_deg column. Throws Error naming the file and
-// line for a wrong header, a short row, or a value that is not a number; a position may be
-// NaN or empty only where visible is 0.
+// angle_deg column (io/markers_csv_reader.cc). Throws Error naming the file, line and field
+// for a wrong header (a BOM is ignored), a short row, a value that is not a decimal number,
+// a frame that is not an integer in 0..kMaxFrameIndex, frames that do not run 0, 1, 2, ...
+// without a gap, a time that does not increase from frame to frame (or differs within one),
+// a pixel beyond ±kMaxAbsPixel or a plane coordinate beyond ±kMaxAbsPlaneMm, a confidence
+// outside [0, 1] (it may be empty or NaN only where visible is 0), and a marker listed twice
+// in one frame with different values (an exact repeat is dropped). A position may be NaN or
+// empty only where visible is 0.
 std::vector<MarkerRow> ReadMarkersCsv(const std::filesystem::path& path);
 
 }  // namespace gaitkit

@@ -194,6 +194,10 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
         ", the last one read, may be only partly decoded");
   }
   report->tracked_fraction = rows.empty() ? 0.0 : double(visible) / rows.size();
+  // Nothing found at all is a wrong subject file (or video), not a trial with gaps.
+  Check(visible > 0, video.string() + ": no marker of " + subject.file + " was found in any of the " +
+                         std::to_string(report->frames_read) +
+                         " frames; expected the subject file that matches this video's markers");
   return rows;
 }
 

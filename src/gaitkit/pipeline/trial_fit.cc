@@ -72,6 +72,9 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
     frames = std::max(frames, r.frame + 1);
   }
   Check(frames >= 3, "markers: " + std::to_string(frames) + " frames; the fit needs at least 3");
+  Check(std::any_of(rows.begin(), rows.end(), [](const MarkerRow& r) { return r.visible; }),
+        "markers: no marker is visible in any of the " + std::to_string(frames) +
+            " frames; expected a trial with markers found (visible 1)");
   out.time_s.assign(frames, std::nan(""));
   for (const MarkerRow& r : rows) out.time_s[r.frame] = r.time_s;
   for (int f = 0; f < frames; ++f) {

@@ -3,9 +3,11 @@
 #include <charconv>
 #include <cmath>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/input_limits.h"
 
 namespace gaitkit {
 namespace {
@@ -34,6 +36,45 @@ std::optional<double> ParseDouble(std::string text) {
   return value;
 }
 
+// yaml-cpp keeps both entries of a key written twice and hands out the first, so a repeated
+// `mass_g` would silently lose the second value. Every map of the document is walked once.
+// Nesting is bounded too: a deep document would otherwise recurse without limit.
+void CheckNoDuplicateKeys(const YAML::Node& node, const std::string& source,
+                          const std::string& path, int depth) {
+  if (depth > 64) {
+    const YAML::Mark mark = node.Mark();
+    throw Error(source + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1)) + ": " +
+                (path.empty() ? "(top level)" : path) +
+                ": nested more than 64 levels deep; expected a flat configuration");
+  }
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+      const std::string key_path = path.empty() ? key : path + "." + key;
+      if (!entry.first.IsScalar() || !seen.insert(key).second) {
+        const YAML::Mark mark = entry.first.Mark();
+        throw Error(source + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1)) + ": " +
+                    (entry.first.IsScalar()
+                         ? key_path + ": the key '" + key +
+                               "' appears twice in the same map; expected each key once"
+                         : (path.empty() ? std::string("(top level)") : path) +
+                               ": expected plain text keys, got a list or map as a key"));
+      }
+      CheckNoDuplicateKeys(entry.second, source, key_path, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      CheckNoDuplicateKeys(node[i], source, path + "[" + std::to_string(i) + "]", depth + 1);
+    }
+  }
+}
+
+YAML::Node Checked(YAML::Node node, const std::string& source) {
+  CheckNoDuplicateKeys(node, source, "", 0);
+  return node;
+}
+
 }  // namespace
 
 YamlReader::YamlReader(YAML::Node node, std::shared_ptr<const std::string> source, std::string path)
@@ -42,8 +83,9 @@ YamlReader::YamlReader(YAML::Node node, std::shared_ptr<const std::string> sourc
 YamlReader YamlReader::LoadFile(const std::filesystem::path& path) {
   auto source = std::make_shared<const std::string>(path.string());
   if (!std::filesystem::exists(path)) throw Error(path.string() + ": file not found");
+  CheckFileSize(path, kMaxYamlFileBytes, "YAML file");
   try {
-    return YamlReader(YAML::LoadFile(path.string()), source, "");
+    return YamlReader(Checked(YAML::LoadFile(path.string()), path.string()), source, "");
   } catch (const YAML::Exception& e) {
     throw Error(path.string() + ":" + std::to_string(e.mark.line + 1) +
                 ": not valid YAML: " + e.msg);
@@ -52,8 +94,12 @@ YamlReader YamlReader::LoadFile(const std::filesystem::path& path) {
 
 YamlReader YamlReader::LoadString(const std::string& text, const std::string& source) {
   auto name = std::make_shared<const std::string>(source);
+  Check(text.size() <= kMaxYamlFileBytes,
+        source + ": " + std::to_string(text.size()) + " bytes is more than the " +
+            std::to_string(kMaxYamlFileBytes >> 20) +
+            " MiB a YAML file may have (a bound on the memory reading it takes)");
   try {
-    return YamlReader(YAML::Load(text), name, "");
+    return YamlReader(Checked(YAML::Load(text), source), name, "");
   } catch (const YAML::Exception& e) {
     throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
@@ -130,7 +176,20 @@ double YamlReader::Number(std::string_view expected) const {
   if (!std::isfinite(*value)) {
     Fail("expected " + std::string(expected) + ", got the non-finite value '" + text + "'");
   }
+  if (std::abs(*value) > kMaxConfigNumber) {
+    Fail("expected " + std::string(expected) + " (no more than 1e12 in size), got '" + text + "'");
+  }
   return *value;
+}
+
+double YamlReader::NumberIn(double lo, double hi, std::string_view expected) const {
+  const double value = Number(expected);
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream range;
+    range << " from " << lo << " to " << hi;
+    Fail("expected " + std::string(expected) + range.str() + ", got " + Scalar(expected));
+  }
+  return value;
 }
 
 double YamlReader::PositiveNumber(std::string_view expected) const {

@@ -16,6 +16,8 @@
 
 namespace gaitkit {
 
+inline constexpr double kMaxConfigNumber = 1e12;
+
 class YamlReader {
  public:
   // Throws Error naming the file when it is missing or is not valid YAML.
@@ -41,10 +43,15 @@ class YamlReader {
   // Throws naming the first key that is not in `allowed`, and lists the allowed ones.
   void CheckKeys(std::initializer_list<std::string_view> allowed) const;
 
-  // Scalars. `expected` describes the value for the message ("a length in mm").
+  // Scalars. `expected` describes the value for the message ("a length in mm"). Every
+  // number must be finite and within ±kMaxConfigNumber: no quantity in a configuration file
+  // comes near it, and past it products and casts overflow.
   double Number(std::string_view expected = "a finite number") const;
   double PositiveNumber(std::string_view expected = "a positive number") const;
   double NonNegativeNumber(std::string_view expected = "a number >= 0") const;
+  // A number in [lo, hi]: the physical range of a quantity, so that 1e300 is refused where
+  // it would overflow a cast or print a nonsense result.
+  double NumberIn(double lo, double hi, std::string_view expected) const;
   int Integer(std::string_view expected = "an integer") const;
   bool Bool() const;
   std::string String() const;
