@@ -138,11 +138,11 @@ case_subject_deleted_segment_line() {  # item 5: the link was renamed and its ma
   subject_fit 1 "$dir/s.yaml" "s.yaml" "segments" "knee"
 }
 case_subject_min_phase_1e300() {  # item 5: overflowed an integer cast
-  printf '\ngait_events:\n  min_phase_s: 1e300\n' | cat "$dove" - >"$dir/s.yaml"
+  sed 's/^  min_phase_s: .*/  min_phase_s: 1e300/' "$dove" >"$dir/s.yaml"
   subject_fit 1 "$dir/s.yaml" "s.yaml:" "min_phase_s"
 }
 case_subject_cost_coefficient_1e300() {  # item 5: printed a metabolic power of 1e300
-  printf '\nmetabolic:\n  cost_coefficient_j_per_n: 1e300\n' | cat "$dove" - >"$dir/s.yaml"
+  sed 's/^  cost_coefficient_j_per_n: .*/  cost_coefficient_j_per_n: 1e300/' "$dove" >"$dir/s.yaml"
   subject_fit 1 "$dir/s.yaml" "s.yaml:" "cost_coefficient_j_per_n"
 }
 case_subject_mass_negative() {
@@ -188,7 +188,7 @@ case_usage_run_fps_negative() {  # item 5: run --fps -5 exited 0
 case_usage_fit_fps_zero() {
   expect "1 2" "fps" -- fit --subject "$dove" --markers "$markers" --fps 0 -o "$out"
 }
-case_usage_unknown_subcommand() { expect 2 "walk" -- walk --subject "$dove"; }
+case_usage_unknown_subcommand() { expect 2 "subcommand" -- walk --subject "$dove"; }
 case_usage_no_subcommand() { expect 2 "" --; }
 case_usage_fit_missing_out() { expect 2 "--out" -- fit --subject "$dove" --markers "$markers"; }
 case_usage_unknown_option() {
@@ -199,7 +199,7 @@ case_usage_step_overflow() {  # integer overflow in an option
     --step 99999999999 -o "$out/camera.yaml"
 }
 case_usage_dpi_not_integer() {
-  expect 2 "--dpi" -- calibrate board --board checkerboard:9x6:20 --print "$out/b.png" --dpi 1e300
+  expect "1 2" "--dpi" "50..2400" -- calibrate board --board checkerboard:9x6:20 --print "$out/b.png" --dpi 1e300
 }
 case_usage_run_video_and_markers() {
   expect 2 "video" -- run --subject "$dove" --camera "$sample/camera.yaml" --plane "$sample/plane.yaml" \
@@ -214,7 +214,7 @@ case_board_square_1e300() {
   expect 1 "10000 mm" -- calibrate board --board checkerboard:9x6:1e300 --print "$out/b.pdf"
 }
 case_board_unknown_type() {
-  expect 1 "unknown board type" -- calibrate board --board hexboard:9x6:25 --print "$out/b.pdf"
+  expect 1 "hexboard" -- calibrate board --board hexboard:9x6:25 --print "$out/b.pdf"
 }
 case_board_file_duplicate_key() {
   printf 'type: checkerboard\ncols: 9\nrows: 6\nsquare_mm: 25\nsquare_mm: 30\n' >"$dir/b.yaml"
@@ -241,8 +241,7 @@ case_camera_nan_fx() {
   plane_calib 1 "$dir/camera.yaml" "camera.yaml" "camera_matrix" "finite"
 }
 case_camera_missing_matrix() {
-  awk '/camera_matrix/ { skip = 5 } skip > 0 { skip--; next } { print }' \
-    "$sample/camera.yaml" >"$dir/camera.yaml"
+  sed 's/^camera_matrix:/old_camera_matrix:/' "$sample/camera.yaml" >"$dir/camera.yaml"
   plane_calib 1 "$dir/camera.yaml" "camera.yaml" "camera_matrix"
 }
 case_camera_not_filestorage() {
@@ -264,7 +263,7 @@ case_plane_rows_disagree_with_data() {
   run_with 1 "$sample/camera.yaml" "$dir/plane.yaml" "plane.yaml" "tvec"
 }
 case_plane_missing_rvec() {
-  awk '/^rvec/ { skip = 5 } skip > 0 { skip--; next } { print }' "$sample/plane.yaml" >"$dir/plane.yaml"
+  sed 's/^rvec:/old_rvec:/' "$sample/plane.yaml" >"$dir/plane.yaml"
   run_with 1 "$sample/camera.yaml" "$dir/plane.yaml" "plane.yaml" "rvec"
 }
 

@@ -101,7 +101,7 @@ TEST(IntrinsicCalibrationTest, CheckerboardRenderedViews) {
   const Board board = ParseBoard("checkerboard:11x8:16");
   const auto poses = CalibrationPoses(TrueCamera(), board, 0.40, 35, /*whole_board=*/true, 2);
   ASSERT_GE(poses.size(), 16u);
-  const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.0);
+  const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.3);
   EXPECT_EQ(r.calibration.views_used, static_cast<int>(poses.size()));
   ExpectAccurate(r);
 }
@@ -111,7 +111,7 @@ TEST(IntrinsicCalibrationTest, CharucoRenderedViewsPartialViewsCount) {
   // whole_board = false: some views cut the board at the image border; ChArUco still
   // contributes the corners it sees.
   const auto poses = CalibrationPoses(TrueCamera(), board, 0.38, 35, /*whole_board=*/false, 2);
-  const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.0);
+  const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.3);
   bool some_partial = false;
   for (const ViewReport& v : r.calibration.views) {
     if (v.used && v.corners < board.CornerCount()) some_partial = true;
@@ -124,7 +124,7 @@ TEST(IntrinsicCalibrationTest, CharucoRenderedViewsPartialViewsCount) {
 TEST(IntrinsicCalibrationTest, AprilGridRenderedViews) {
   const Board board = ParseBoard("aprilgrid:5x4:36:0.3:tag36h11");
   const auto poses = CalibrationPoses(TrueCamera(), board, 0.40, 35, /*whole_board=*/false, 2);
-  const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.0);
+  const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.3);
   EXPECT_GE(r.calibration.views_used, 8);
   ExpectAccurate(r);
 }

@@ -152,6 +152,7 @@ TEST(WalkingPlaneTest, LevellingRemovesTheTiltOfTheFloorLine) {
     pixels.push_back(plane.PlaneToPixel(p));
   }
   const Eigen::Vector2d probe_before = plane.PixelToPlane({500, 100});
+  const Eigen::Isometry3d camera_from_plane_before = plane.camera_from_plane;
   const LevellingResult result = LevelWalkingPlane(&plane, pixels);
   // The tilt comes back to within the scatter's effect (0.3 mm over 300 mm ~ 0.05°).
   EXPECT_NEAR(result.tilt_rad * 180 / M_PI, 2.5, 0.1);
@@ -161,8 +162,14 @@ TEST(WalkingPlaneTest, LevellingRemovesTheTiltOfTheFloorLine) {
   for (const Eigen::Vector2d& pixel : pixels) {
     EXPECT_NEAR(plane.PixelToPlane(pixel).y(), 0.0, 0.0015);
   }
+  // The same pixel's ray meets the same plane at the same point in the camera's frame: only
+  // the plane's in-plane axes and origin moved (to 1 µm; double rounding is ~1e-15 m).
   const Eigen::Vector2d probe_after = plane.PixelToPlane({500, 100});
-  EXPECT_NEAR(probe_after.norm(), (probe_before - Eigen::Vector2d(0, 0)).norm(), 0.09);
+  const Eigen::Vector3d seen_before =
+      camera_from_plane_before * Eigen::Vector3d(probe_before.x(), probe_before.y(), 0);
+  const Eigen::Vector3d seen_after =
+      plane.camera_from_plane * Eigen::Vector3d(probe_after.x(), probe_after.y(), 0);
+  EXPECT_NEAR((seen_after - seen_before).norm(), 0.0, 1e-6);
   EXPECT_NEAR(plane.camera_from_plane.linear().determinant(), 1.0, 1e-12);
   EXPECT_THROW(LevelWalkingPlane(&plane, {pixels[0]}), Error);
   EXPECT_THROW(LevelWalkingPlane(&plane, {pixels[0], pixels[0] + Eigen::Vector2d(1, 0)}), Error);

@@ -52,6 +52,11 @@ void ExpectTrackingTargets(const std::string& sample, int allowed_partial_off) {
   EXPECT_EQ(s.hidden_confident, 0);
   // The samples hold 10 and 8 partly hidden marker-frames.
   EXPECT_GT(s.partial, 5) << "the sample should test partial occlusion";
+  // A known shortfall (issue 17) where one is allowed: the target is none.
+  if (s.partial_off > 0) {
+    std::printf("KNOWN SHORTFALL (issue 17): %s: %d partly hidden marker-frames placed off; "
+                "target 0\n", sample.c_str(), s.partial_off);
+  }
   EXPECT_LE(s.partial_off, allowed_partial_off);
 }
 

@@ -154,7 +154,12 @@ TEST(TrackTagsTest, RobotWalkMeetsTheTrackingTargets) {
     EXPECT_GE(speed_px, 20.0) << name << " frame " << frame;
   }
   EXPECT_EQ(tracker_losses, 0);
-  // What the detector allows here: 445 of 456 (97.6 %).
+  // What the detector allows here: 445 of 456 (97.6 %). Known shortfall against the 99 % the
+  // colour markers are held to (issue 17): the limit stays at today's 97 % and says so.
+  if (s.found < 0.99 * s.whole) {
+    std::printf("KNOWN SHORTFALL (issue 17): tags found in %.1f %% of marker-frames; target 99 %%\n",
+                100.0 * s.found / s.whole);
+  }
   EXPECT_GE(s.found, 0.97 * s.whole);
   EXPECT_LT(s.rms_px, 0.2);
   EXPECT_EQ(s.swaps, 0);

@@ -14,6 +14,7 @@
 #include "gaitkit/io/dltdv_xypts.h"
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/input_limits.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
@@ -79,6 +80,7 @@ void MarkerSourceOptions::Check() const {
 
 PointFormat SniffPointFormat(const std::filesystem::path& file) {
   Check(std::filesystem::exists(file), file.string() + ": file not found");
+  CheckFileSize(file, kMaxCsvFileBytes, "points file");  // before a first line of any length
   std::ifstream in(file, std::ios::binary);
   Check(static_cast<bool>(in), file.string() + ": cannot be read");
   std::string first, second;
