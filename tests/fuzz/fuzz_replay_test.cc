@@ -116,11 +116,15 @@ void Replay(const std::string& folder, bool must_refuse) {
       const std::string outcome = Outcome(read, Slurp(entry.path()));
       SCOPED_TRACE(target + " " + entry.path().filename().string() + ": " + outcome);
       EXPECT_NE(outcome.rfind("other: ", 0), 0u) << "a reader threw something other than Error";
-      if (must_refuse) EXPECT_EQ(outcome.rfind("error: ", 0), 0u) << "bad input was accepted";
+      if (must_refuse) {
+        EXPECT_EQ(outcome.rfind("error: ", 0), 0u) << "bad input was accepted";
+      }
     }
   }
   std::cout << folder << ": " << inputs << " inputs replayed\n";
-  if (folder == "corpus") EXPECT_GE(inputs, 12);  // at least one seed per target
+  if (folder == "corpus") {
+    EXPECT_GE(inputs, 12);  // at least one seed per target
+  }
 }
 
 TEST(FuzzReplay, SeedsAreReadOrRefusedWithError) { Replay("corpus", false); }
