@@ -34,7 +34,7 @@ fs::path Source(const std::string& relative) { return fs::path(GAITKIT_SOURCE_DI
 fs::path Data(const std::string& name) { return Source("tests/data/import") / name; }
 
 fs::path Temp(const std::string& name, const std::string& text) {
-  const fs::path path = gaitkit::testing::TempDir("import") / name;
+  const fs::path path = gaitkit::testing::TempDir("import") / ("gaitkit_import_" + name);
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

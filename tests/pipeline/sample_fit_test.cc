@@ -122,13 +122,14 @@ TEST(SampleFitTest, DoveSlow) { FitSample("dove_slow", "dove.yaml"); }
 TEST(SampleFitTest, DoveModerate) { FitSample("dove_moderate", "dove.yaml"); }
 
 TEST(SampleFitTest, MarkersCsvErrorsNameFileAndLine) {
-  const fs::path path = gaitkit::testing::TempDir("bad_markers") / "markers.csv";
+  const fs::path path = gaitkit::testing::TempDir("bad_markers") / "gaitkit_bad_markers.csv";
   std::ofstream(path) << kMarkersCsvHeader << "\n0,0.0,hip_L,left,hip,1,2,abc,4,1,1\n";
   try {
     ReadMarkersCsv(path);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("gaitkit_bad_markers.csv:2: x_mm"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("gaitkit_bad_markers.csv:2: column 8 (x_mm)"),
+              std::string::npos)
         << e.what();
   }
   std::ofstream(path) << "frame,time,marker\n";

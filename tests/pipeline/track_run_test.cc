@@ -73,7 +73,7 @@ TEST(TrackRunTest, BadVideosGetClearErrors) {
   const WalkingPlane plane = testing::TruthPlane(SampleDir("dove_slow"));
   TrackReport report;
   // Half of an mp4 (its index is at the end): it cannot be opened.
-  const fs::path truncated = gaitkit::testing::TempDir("truncated") / "video.mp4";
+  const fs::path truncated = gaitkit::testing::TempDir("truncated") / "gaitkit_truncated.mp4";
   {
     std::ifstream in(SampleDir("dove_slow") / "video.mp4", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
