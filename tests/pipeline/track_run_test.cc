@@ -15,6 +15,7 @@
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -51,6 +52,11 @@ void ExpectTrackingTargets(const std::string& sample, int allowed_partial_off) {
   EXPECT_EQ(s.hidden_confident, 0);
   // The samples hold 10 and 8 partly hidden marker-frames.
   EXPECT_GT(s.partial, 5) << "the sample should test partial occlusion";
+  // A known shortfall (issue 17) where one is allowed: the target is none.
+  if (s.partial_off > 0) {
+    std::printf("KNOWN SHORTFALL (issue 17): %s: %d partly hidden marker-frames placed off; "
+                "target 0\n", sample.c_str(), s.partial_off);
+  }
   EXPECT_LE(s.partial_off, allowed_partial_off);
 }
 
@@ -67,7 +73,7 @@ TEST(TrackRunTest, BadVideosGetClearErrors) {
   const WalkingPlane plane = testing::TruthPlane(SampleDir("dove_slow"));
   TrackReport report;
   // Half of an mp4 (its index is at the end): it cannot be opened.
-  const fs::path truncated = fs::temp_directory_path() / "gaitkit_truncated.mp4";
+  const fs::path truncated = gaitkit::testing::TempDir("truncated") / "gaitkit_truncated.mp4";
   {
     std::ifstream in(SampleDir("dove_slow") / "video.mp4", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});

@@ -22,6 +22,7 @@
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
+#include "camera/temp_dir.h"
 
 namespace gaitkit {
 namespace {
@@ -154,7 +155,12 @@ TEST(TrackTagsTest, RobotWalkMeetsTheTrackingTargets) {
     EXPECT_GE(speed_px, 20.0) << name << " frame " << frame;
   }
   EXPECT_EQ(tracker_losses, 0);
-  // What the detector allows here: 445 of 456 (97.6 %).
+  // What the detector allows here: 445 of 456 (97.6 %). Known shortfall against the 99 % the
+  // colour markers are held to (issue 17): the limit stays at today's 97 % and says so.
+  if (s.found < 0.99 * s.whole) {
+    std::printf("KNOWN SHORTFALL (issue 17): tags found in %.1f %% of marker-frames; target 99 %%\n",
+                100.0 * s.found / s.whole);
+  }
   EXPECT_GE(s.found, 0.97 * s.whole);
   EXPECT_LT(s.rms_px, 0.2);
   EXPECT_EQ(s.swaps, 0);
@@ -218,7 +224,7 @@ TEST(TrackTagsTest, MixedSubjectTracksTagsAndDotsAndWritesTheAngleColumn) {
   TrackReport report;
   const std::vector<MarkerRow> tags_only =
       TrackVideo(robot, plane, RobotDir() / "video.mp4", &report);
-  const fs::path out = fs::temp_directory_path() / "gaitkit_track_tags_mixed";
+  const fs::path out = gaitkit::testing::TempDir("track_tags_mixed") / "out";
   fs::remove_all(out);
   const TrackReport mixed_report = RunTrack(mixed, plane, RobotDir() / "video.mp4", out, false);
   ASSERT_FALSE(mixed_report.warnings.empty());
