@@ -41,14 +41,18 @@ endif()
 target_compile_definitions(gaitkit_options INTERFACE GAITKIT_VERSION="${PROJECT_VERSION}")
 # Absolute paths go into a generated header (gaitkit/source_paths.h), not the compile flags.
 configure_file(cmake/source_paths.h.in ${PROJECT_BINARY_DIR}/generated/gaitkit/source_paths.h @ONLY)
-target_include_directories(gaitkit_options INTERFACE ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(gaitkit_options INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
 # gaitkit_add_library(NAME SOURCES... DEPS ...): one library per layer (DESIGN.md §6).
 function(gaitkit_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(gaitkit_${name} STATIC ${ARG_SOURCES})
   add_library(gaitkit::${name} ALIAS gaitkit_${name})
-  target_include_directories(gaitkit_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(gaitkit_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                    $<INSTALL_INTERFACE:include>)
+  # Installed as gaitkit::<name> too (cmake/install.cmake, find_package(gaitkit)).
+  set_target_properties(gaitkit_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY GAITKIT_LIBRARIES gaitkit_${name})
   target_link_libraries(gaitkit_${name} PUBLIC ${ARG_DEPS} PRIVATE gaitkit_options)
 endfunction()
 
@@ -66,6 +70,8 @@ add_subdirectory(src/gaitkit/io)
 add_subdirectory(src/gaitkit/report)
 add_subdirectory(src/gaitkit/pipeline)
 add_subdirectory(src/cli)
+# cmake --install: the libraries, headers, gaitkit binary, workflow and gaitkitConfig.cmake.
+include(cmake/install.cmake)
 
 if(GAITKIT_BUILD_TESTS)
   enable_testing()

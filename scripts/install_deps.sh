@@ -16,6 +16,8 @@ GAITKIT_PACKAGES=(
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # bench/
   opencv-doc                         # OpenCV's sample chessboard photos (left*.jpg) + their calibration, for tests
+  python3 snakemake                  # gaitkit study: pipelines/Snakefile (and its tests)
+  slurm-wlm munge                    # the SLURM test's one-node cluster on localhost
 )
 
 missing=()

@@ -41,6 +41,11 @@ gaitkit_add_test(pipeline_test
 gaitkit_add_test(ostrich_test
   SOURCES pipeline/opensim_motion_test.cc pipeline/ostrich_test.cc
   DEPS gaitkit::pipeline gaitkit::dynamics gaitkit_test_support)
+gaitkit_add_test(io_test
+  SOURCES
+    io/export_writers_test.cc
+    io/study_manifest_test.cc
+  DEPS gaitkit::io)
 gaitkit_add_test(detect_test
   SOURCES detect/color_blob_detector_test.cc
   DEPS gaitkit::detect gaitkit::pipeline)
@@ -82,3 +87,21 @@ add_dependencies(run_cli_test gaitkit)
 gaitkit_add_test(tag_track_test
   SOURCES track/tag_marker_tracker_test.cc pipeline/track_tags_test.cc
   DEPS gaitkit::track gaitkit::pipeline nlohmann_json::nlohmann_json)
+
+# Many trials (issue 16): the Snakemake workflow locally and on a one-node SLURM cluster the
+# test starts itself (skipped, exit 77, with its reason when the daemons cannot run), and the
+# installed library used through find_package(gaitkit) by tests/consumer. They run the three
+# samples on both cores, so they run one at a time.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME study_workflow
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/study_workflow_test.py
+                 --gaitkit $<TARGET_FILE:gaitkit> --source ${PROJECT_SOURCE_DIR})
+add_test(NAME study_slurm
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/study_slurm_test.py
+                 --gaitkit $<TARGET_FILE:gaitkit> --source ${PROJECT_SOURCE_DIR})
+add_test(NAME install_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(study_workflow study_slurm install_consumer PROPERTIES
+                     RUN_SERIAL TRUE TIMEOUT 900)
+set_tests_properties(study_slurm PROPERTIES SKIP_RETURN_CODE 77)

@@ -28,5 +28,7 @@ Command CalibrateCommand();
 Command TrackCommand();
 Command FitCommand();
 Command RunCommand();
+Command ExportCommand();
+Command StudyCommand();
 
 }  // namespace gaitkit::cli

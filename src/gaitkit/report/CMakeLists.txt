@@ -3,4 +3,7 @@ gaitkit_add_library(report
   SOURCES
     paper_report.cc
     source_paper.cc
-  DEPS gaitkit::config gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util)
+    study_report.cc
+    study_tables.cc
+  DEPS gaitkit::io gaitkit::config gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
+       nlohmann_json::nlohmann_json)

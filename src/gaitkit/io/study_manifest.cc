@@ -1,0 +1,180 @@
+#include "gaitkit/io/study_manifest.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "gaitkit/io/csv_cells.h"
+#include "gaitkit/util/error.h"
+
+namespace gaitkit {
+namespace fs = std::filesystem;
+namespace {
+
+const std::set<std::string> kKnownColumns = {"trial", "subject", "video",  "markers", "camera",
+                                             "plane", "mapping", "fps",    "treadmill"};
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+bool ValidTrialId(const std::string& id) {
+  if (id.empty() || id == "." || id == ".." || id == "study") return false;
+  for (char c : id) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> StudyTrial::RunArguments() const {
+  std::vector<std::string> args = {"--subject", subject.string()};
+  if (!video.empty()) args.insert(args.end(), {"--video", video.string()});
+  if (!markers.empty()) args.insert(args.end(), {"--markers", markers.string()});
+  if (!camera.empty()) args.insert(args.end(), {"--camera", camera.string()});
+  if (!plane.empty()) args.insert(args.end(), {"--plane", plane.string()});
+  if (!mapping.empty()) args.insert(args.end(), {"--mapping", mapping.string()});
+  if (fps) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", *fps);
+    args.insert(args.end(), {"--fps", text});
+  }
+  return args;
+}
+
+std::vector<fs::path> StudyTrial::Inputs() const {
+  std::vector<fs::path> inputs;
+  for (const fs::path* p : {&subject, &video, &markers, &camera, &plane, &mapping}) {
+    if (!p->empty()) inputs.push_back(*p);
+  }
+  return inputs;
+}
+
+StudyManifest ReadStudyManifest(const fs::path& path) {
+  const std::vector<CsvLine> lines = ReadCsvLines(path);
+  Check(!lines.empty(), path.string() + ": empty file; expected a header naming the columns "
+                                        "trial,subject,video|markers,camera,plane,...");
+  StudyManifest m;
+  m.file = path;
+  const fs::path base = fs::absolute(path).parent_path();
+  const CsvLine& header = lines[0];
+  const std::string head = path.string() + ":" + std::to_string(header.number);
+  std::map<std::string, int> column;  // name -> 0-based index
+  for (std::size_t c = 0; c < header.cells.size(); ++c) {
+    const std::string name = Trim(header.cells[c]);
+    Check(!name.empty(), head + ": column " + std::to_string(c + 1) + " has no name");
+    Check(column.emplace(name, static_cast<int>(c)).second,
+          head + ": column '" + name + "' is named twice");
+    if (!kKnownColumns.count(name)) m.free_columns.push_back(name);
+  }
+  for (const char* name : {"trial", "subject"}) {
+    Check(column.count(name) > 0, head + ": no '" + name + "' column (the header has " +
+                                      std::to_string(header.cells.size()) + " columns)");
+  }
+  Check(column.count("video") || column.count("markers"),
+        head + ": no 'video' or 'markers' column: each trial needs its video or its points");
+
+  std::set<std::string> seen_ids;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const CsvLine& line = lines[i];
+    const std::string where = path.string() + ":" + std::to_string(line.number);
+    StudyTrial t;
+    t.line = line.number;
+    std::vector<StudyRowError> row_errors;
+    auto fail = [&](const std::string& name, const std::string& what) {
+      StudyRowError e;
+      e.line = line.number;
+      e.column = name.empty() ? 0 : column.at(name) + 1;
+      e.column_name = name;
+      e.message = where + ": " +
+                  (name.empty() ? std::string()
+                                : "column " + std::to_string(e.column) + " (" + name + "): ") +
+                  what;
+      row_errors.push_back(e);
+    };
+    auto cell = [&](const std::string& name) -> std::string {
+      const auto it = column.find(name);
+      if (it == column.end() || it->second >= static_cast<int>(line.cells.size())) return "";
+      return Trim(line.cells[it->second]);
+    };
+    if (line.cells.size() != header.cells.size()) {
+      fail("", "expected " + std::to_string(header.cells.size()) + " cells as in the header, got " +
+                   std::to_string(line.cells.size()));
+    }
+    t.id = cell("trial");
+    if (!ValidTrialId(t.id)) {
+      fail("trial", "trial id '" + t.id +
+                        "': expected a non-empty name of letters, digits, '_', '-' or '.' (it "
+                        "names the trial's output folder)");
+    } else if (!seen_ids.insert(t.id).second) {
+      fail("trial", "trial id '" + t.id + "' is used by an earlier row");
+    }
+    auto file = [&](const std::string& name, bool required) -> fs::path {
+      const std::string text = cell(name);
+      if (text.empty()) {
+        if (required) fail(name, "empty; expected a file path (relative to the manifest)");
+        return {};
+      }
+      const fs::path p = fs::path(text).is_absolute() ? fs::path(text) : base / text;
+      if (!fs::is_regular_file(p)) {
+        fail(name, "file '" + text + "' not found (looked for " + p.lexically_normal().string() +
+                       ")");
+      }
+      return p.lexically_normal();
+    };
+    t.subject = file("subject", true);
+    t.video = file("video", false);
+    t.markers = file("markers", false);
+    if (!cell("video").empty() && !cell("markers").empty()) {
+      fail("markers", "both a video and markers are given; a trial has one or the other");
+    } else if (cell("video").empty() && cell("markers").empty()) {
+      fail(column.count("video") ? "video" : "markers",
+           "empty; each trial needs a video (with camera and plane) or a markers file");
+    }
+    const bool need_calibration = !cell("video").empty();
+    t.camera = file("camera", need_calibration && column.count("camera"));
+    t.plane = file("plane", need_calibration && column.count("plane"));
+    if (need_calibration && (!column.count("camera") || !column.count("plane"))) {
+      fail("video", "a video needs camera.yaml and plane.yaml, but the manifest has no '" +
+                        std::string(column.count("camera") ? "plane" : "camera") + "' column");
+    }
+    if (t.camera.empty() != t.plane.empty() && cell("camera").empty() != cell("plane").empty()) {
+      fail(cell("camera").empty() ? "camera" : "plane",
+           "camera and plane go together (the plane is calibrated with the camera)");
+    }
+    t.mapping = file("mapping", false);
+    if (const std::string fps = cell("fps"); !fps.empty()) {
+      char* end = nullptr;
+      const double v = std::strtod(fps.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(v) || v <= 0) {
+        fail("fps", "'" + fps + "': expected a frame rate > 0 (frames/s)");
+      } else {
+        t.fps = v;
+      }
+    }
+    if (const std::string tm = cell("treadmill"); !tm.empty()) {
+      char* end = nullptr;
+      const double v = std::strtod(tm.c_str(), &end);
+      if (tm == "none" || tm == "auto" || (*end == '\0' && std::isfinite(v) && v >= 0)) {
+        t.treadmill = tm;
+      } else {
+        fail("treadmill", "'" + tm + "': expected none, auto, or a belt speed in mm/s");
+      }
+    }
+    for (const std::string& name : m.free_columns) t.free.emplace_back(name, cell(name));
+    if (row_errors.empty()) {
+      m.trials.push_back(t);
+    } else {
+      for (StudyRowError& e : row_errors) e.trial_id = t.id;
+      m.errors.insert(m.errors.end(), row_errors.begin(), row_errors.end());
+    }
+  }
+  return m;
+}
+
+}  // namespace gaitkit
