@@ -189,11 +189,16 @@ def mtimes(out):
 
 
 def check_rerun(gaitkit, manifest, out, root, extra, env=None):
-    """Touching one trial's input reruns that trial and the study step, nothing else."""
+    """Changing one trial's input reruns that trial and the study step, nothing else.
+
+    The change is a YAML comment appended to its camera.yaml: new content, same calibration.
+    (A bare `touch` is not enough with Snakemake 7.8 and later, which keeps the checksums of
+    small inputs and reruns only when the content differs.)"""
     before = mtimes(out)
     study_before = os.stat(os.path.join(out, "study", "trials.csv")).st_mtime_ns
     time.sleep(1.1)
-    os.utime(os.path.join(root, "data", "dove_moderate", "camera.yaml"))
+    with open(os.path.join(root, "data", "dove_moderate", "camera.yaml"), "a") as f:
+        f.write("# checked again by the rerun test\n")
     run, seconds = run_study(gaitkit, manifest, out, extra, env)
     check(run.returncode == 1, f"rerun exit {run.returncode}:\n{run.stderr}")
     after = mtimes(out)

@@ -115,9 +115,15 @@ PixelPoints ReadDeepLabCutCsv(const std::filesystem::path& path, const DeepLabCu
         Where(path, coords.number) +
             "expected coords x, y[, likelihood] after one (or three) index columns, got " +
             LineHead(coords));
-  // pandas writes a row of index names when the index is named: all data cells empty.
+  // pandas writes a row of index names when the index is named: all data cells empty. A
+  // frame with nothing detected is empty too, so a row whose index is a frame number or a
+  // labelled-data image is data, never names.
   if (row < lines.size()) {
-    bool names_row = lines[row].cells.size() == width;
+    const std::string& index = lines[row].cells[0];
+    const bool frame_index =
+        !index.empty() && index.find_first_not_of("0123456789") == std::string::npos;
+    bool names_row = lines[row].cells.size() == width && !frame_index &&
+                     index.find("labeled-data") == std::string::npos;
     for (std::size_t c = index_columns; names_row && c < width; ++c) {
       names_row = lines[row].cells[c].empty();
     }

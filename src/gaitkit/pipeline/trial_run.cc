@@ -14,6 +14,9 @@
 #include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/pipeline/trial_energy.h"
 #include "gaitkit/pipeline/trial_fit.h"
+#include "gaitkit/io/dlc_writer.h"
+#include "gaitkit/io/mot_writer.h"
+#include "gaitkit/io/trc_writer.h"
 #include "gaitkit/io/trial_tables.h"
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
@@ -53,6 +56,9 @@ RunResult RunTrial(const RunOptions& options) {
     outputs.push_back(options.out_dir / name);
   }
   if (from_video) outputs.push_back(options.out_dir / "track.json");
+  for (const char* name : {"trial.trc", "angles.mot", "dlc.csv"}) {  // the exports (io/)
+    outputs.push_back(options.out_dir / name);
+  }
   if (from_video && options.overlay) outputs.push_back(options.out_dir / "overlay.mp4");
   // Reading markers.csv from the output folder itself rewrites nothing there.
   std::error_code same_ec;
@@ -199,6 +205,9 @@ RunResult RunTrial(const RunOptions& options) {
   write("cycles.csv", CyclesCsv(NormaliseCycles(gait_input, gait)));
   write("energy.csv", EnergyCsv(subject, fit, energy));
   write("summary.json", s.dump(2) + "\n");
+  write("trial.trc", TrcText(rows, subject, "trial.trc"));
+  write("angles.mot", MotText(TrialJointRows(fit), "angles"));
+  write("dlc.csv", DeepLabCutCsvText(rows));
   lap("write");
   if (from_video && options.overlay) {
     WriteOverlayVideo(subject, *plane, fit, rows, options.video, options.out_dir / "overlay.mp4",

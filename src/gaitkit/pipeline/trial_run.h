@@ -5,7 +5,8 @@
 // DeepLabCut / DLTdv pixels with the calibration). Everything is computed before anything is
 // written, so a failing stage leaves no outputs; each file is then written atomically:
 // markers.csv, track.json (video), joints.csv, fit.json, strides.csv, cycles.csv, energy.csv,
-// summary.json and, with a video, overlay.mp4.
+// summary.json, the exports trial.trc, angles.mot and dlc.csv (io/), and, with a video,
+// overlay.mp4.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -133,6 +133,7 @@ std::string StudyReportHtml(const StudyManifest& manifest,
       << "th{background:#f3f3f3}td.l,th.l{text-align:left}"
       << "tr.failed td{background:#fdd}tr.flagged td{background:#fff3cd}"
       << ".err{color:#a00}.curves{display:flex;flex-wrap:wrap;gap:12px}"
+      << ".wide{overflow-x:auto}td.flags{min-width:30em;text-align:left;font-size:12px}"
       << "</style></head><body>\n";
   out << "<h1>Study " << Html(manifest.file.filename().string()) << "</h1>\n";
   out << "<p>" << results.size() + manifest.errors.size() << " rows: " << results.size()
@@ -165,7 +166,8 @@ std::string StudyReportHtml(const StudyManifest& manifest,
       table_columns.push_back({&c, 1});
     }
   }
-  out << "<h2 id='trials'>Trials (failed and flagged first)</h2>\n<table id='trials-table'><tr>"
+  out << "<h2 id='trials'>Trials (failed and flagged first)</h2>\n<div class='wide'><table "
+         "id='trials-table'><tr>"
       << "<th class='l'>trial</th><th class='l'>status</th>";
   for (const std::string& f : manifest.free_columns) out << "<th class='l'>" << Html(f) << "</th>";
   out << "<th class='l'>subject</th>";
@@ -189,9 +191,9 @@ std::string StudyReportHtml(const StudyManifest& manifest,
     std::string flags;
     if (!r->error.empty()) flags = r->error;
     for (const std::string& f : r->flags) flags += (flags.empty() ? "" : "; ") + f;
-    out << "<td class='l'>" << Html(flags) << "</td></tr>\n";
+    out << "<td class='flags'>" << Html(flags) << "</td></tr>\n";
   }
-  out << "</table>\n";
+  out << "</table></div>\n";
 
   // Angle cycles overlaid per condition.
   std::string group_column = "subject";
