@@ -17,6 +17,8 @@ GAITKIT_PACKAGES=(
   libbenchmark-dev                   # bench/
   opencv-doc                         # OpenCV's sample chessboard photos (left*.jpg) + their calibration, for tests
   clang libclang-rt-14-dev llvm      # libFuzzer targets of every text reader (scripts/fuzz.sh); llvm-symbolizer
+  python3 snakemake                  # gaitkit study: pipelines/Snakefile (and its tests)
+  slurm-wlm munge                    # the SLURM test's one-node cluster on localhost
 )
 
 missing=()

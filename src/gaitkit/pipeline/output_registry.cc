@@ -4,6 +4,9 @@
 #include <chrono>
 
 #include "gaitkit/gait/cycle_normalization.h"
+#include "gaitkit/io/dlc_writer.h"
+#include "gaitkit/io/mot_writer.h"
+#include "gaitkit/io/trc_writer.h"
 #include "gaitkit/pipeline/gait_tables.h"
 #include "gaitkit/report/overlay_video.h"
 #include "gaitkit/util/error.h"
@@ -44,6 +47,17 @@ void WriteOverlay(const TrialResults& r, StagedFolder& folder, const std::string
   CheckVideoFrames(path, frames, folder.FinalPath(name).string());
 }
 
+// The exports for other tools (io/): OpenSim markers and motion, DeepLabCut pixels.
+void WriteTrc(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, TrcText(r.markers, *r.subject, name));
+}
+void WriteMot(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, MotText(TrialJointRows(*r.fit, GaitContacts(*r.gait)), "angles"));
+}
+void WriteDlc(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, DeepLabCutCsvText(r.markers));
+}
+
 bool Always(const TrialResults&) { return true; }
 bool MarkersMade(const TrialResults& r) { return r.write_markers; }
 bool Tracked(const TrialResults& r) { return r.track.has_value(); }
@@ -67,6 +81,12 @@ const std::vector<OutputFile> kOutputs = {
      Always, WriteEnergy},
     {"summary.json", OutputStage::kSummary, "the trial in one object (DESIGN.md §4)", Always,
      WriteSummary},
+    {"trial.trc", OutputStage::kReport, "OpenSim markers: plane frame mm, lateral offset as Z",
+     Always, WriteTrc},
+    {"angles.mot", OutputStage::kReport, "OpenSim motion: joint angles per leg, degrees",
+     Always, WriteMot},
+    {"dlc.csv", OutputStage::kReport, "DeepLabCut-style CSV of the tracked pixels", Always,
+     WriteDlc},
     {"overlay.mp4", OutputStage::kReport, "the video with the fitted legs drawn over it",
      OverlayWanted, WriteOverlay},
 };

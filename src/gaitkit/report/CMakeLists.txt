@@ -4,5 +4,7 @@ gaitkit_add_library(report
     overlay_video.cc
     paper_report.cc
     source_paper.cc
+    study_report.cc
+    study_tables.cc
   DEPS gaitkit::io gaitkit::config gaitkit::camera gaitkit::fit gaitkit::gait gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
-       ${OpenCV_LIBS})
+       nlohmann_json::nlohmann_json ${OpenCV_LIBS})
