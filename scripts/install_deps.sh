@@ -16,6 +16,8 @@ GAITKIT_PACKAGES=(
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # bench/
   opencv-doc                         # OpenCV's sample chessboard photos (left*.jpg) + their calibration, for tests
+  gnuplot                            # the report's figures (report.html, figures/*.svg)
+  chromium python3                   # the report's browser test (headless Chromium over DevTools)
 )
 
 missing=()

@@ -12,3 +12,5 @@ sample="$root/sample_videos/dove_slow"
 "${GAITKIT_BUILD_DIR:-$root/build}/src/cli/gaitkit" run --subject "$root/pipelines/dove.yaml" \
   --camera "$sample/camera.yaml" --plane "$sample/plane.yaml" --video "$sample/video.mp4" \
   -o "${GAITKIT_OUT_DIR:-$root/out}/dove_slow" --force
+# The trial report, written by the run beside its files: open it in a browser.
+echo "report: ${GAITKIT_OUT_DIR:-$root/out}/dove_slow/report.html"

@@ -82,3 +82,16 @@ add_dependencies(run_cli_test gaitkit)
 gaitkit_add_test(tag_track_test
   SOURCES track/tag_marker_tracker_test.cc pipeline/track_tags_test.cc
   DEPS gaitkit::track gaitkit::pipeline nlohmann_json::nlohmann_json)
+gaitkit_add_test(report_test
+  SOURCES report/html_report_test.cc
+  DEPS gaitkit::report nlohmann_json::nlohmann_json)
+target_compile_definitions(report_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
+add_dependencies(report_test gaitkit)
+# The report in headless Chromium (Debian's chromium), one ctest per case; screenshots in
+# <build>/report_screenshots/.
+foreach(report_case dove_slow dove_moderate robot_walk partial foot_never_lands broken)
+  add_test(NAME report_browser_${report_case}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/report/browser_test.sh $<TARGET_FILE:gaitkit>
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report_screenshots ${report_case})
+  set_tests_properties(report_browser_${report_case} PROPERTIES TIMEOUT 300)
+endforeach()

@@ -28,5 +28,6 @@ Command CalibrateCommand();
 Command TrackCommand();
 Command FitCommand();
 Command RunCommand();
+Command ReportCommand();
 
 }  // namespace gaitkit::cli

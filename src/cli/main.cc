@@ -10,7 +10,8 @@
 int main(int argc, char** argv) {
   using namespace gaitkit::cli;
   const std::vector<Command> commands = {PaperCommand(), SynthCommand(), CalibrateCommand(),
-                                         TrackCommand(), FitCommand(),  RunCommand()};
+                                         TrackCommand(), FitCommand(),  RunCommand(),
+                                         ReportCommand()};
 
   CLI::App app{"gaitkit: measure legged walking from video (dove and bird-leg robot)"};
   app.set_version_flag("--version", std::string("gaitkit ") + GAITKIT_VERSION);

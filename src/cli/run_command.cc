@@ -21,6 +21,7 @@ Command RunCommand() {
                  mapping = std::make_shared<std::string>(), out = std::make_shared<std::string>();
             auto fps = std::make_shared<double>(0);
             auto no_overlay = std::make_shared<bool>(false);
+            auto no_report = std::make_shared<bool>(false);
             sub->add_option("--subject", *subject, "Subject file (YAML)")->required();
             sub->add_option("--camera", *camera, "camera.yaml (for a video or pixel points)");
             sub->add_option("--plane", *plane, "plane.yaml (for a video or pixel points)");
@@ -33,6 +34,7 @@ Command RunCommand() {
             sub->add_option("-o,--out", *out, "Output folder")->required();
             sub->add_flag("--force", o->force, "Overwrite existing outputs");
             sub->add_flag("--no-overlay", *no_overlay, "Do not write overlay.mp4");
+            sub->add_flag("--no-report", *no_report, "Do not write report.html and figures/");
             return [=] {
               RunOptions options = *o;
               options.subject = *subject, options.camera = *camera, options.plane = *plane;
@@ -40,6 +42,7 @@ Command RunCommand() {
               options.out_dir = *out;
               if (*fps > 0) options.fps = *fps;
               options.overlay = !*no_overlay;
+              options.report = !*no_report;
               try {
                 options.Check();
               } catch (const Error& e) {  // a wrong combination of options: bad usage

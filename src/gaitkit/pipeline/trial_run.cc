@@ -15,6 +15,7 @@
 #include "gaitkit/pipeline/trial_energy.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
+#include "gaitkit/report/html_report.h"
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/json_number.h"
@@ -54,6 +55,7 @@ RunResult RunTrial(const RunOptions& options) {
   }
   if (from_video) outputs.push_back(options.out_dir / "track.json");
   if (from_video && options.overlay) outputs.push_back(options.out_dir / "overlay.mp4");
+  if (options.report) outputs.push_back(options.out_dir / "report.html");
   // Reading markers.csv from the output folder itself rewrites nothing there.
   std::error_code same_ec;
   const bool markers_in_place =
@@ -138,6 +140,8 @@ RunResult RunTrial(const RunOptions& options) {
   s["subject"] = options.subject.string();
   s["video"] = from_video ? options.video.string() : "";
   s["markers"] = from_video ? (options.out_dir / "markers.csv").string() : options.markers.string();
+  s["camera"] = options.camera.string();  // the report shows the calibration's quality
+  s["plane"] = options.plane.string();
   const double fps = fit.time_s.size() > 1
                          ? (fit.time_s.size() - 1) / (fit.time_s.back() - fit.time_s.front())
                          : 0.0;
@@ -205,6 +209,11 @@ RunResult RunTrial(const RunOptions& options) {
                       options.force);
     result.files.push_back((options.out_dir / "overlay.mp4").string());
     lap("overlay");
+  }
+  if (options.report) {  // built from the files just written, as `gaitkit report` does
+    for (const fs::path& p : WriteReport(options.out_dir, options.out_dir))
+      result.files.push_back(p.string());
+    lap("report");
   }
   return result;
 }

@@ -5,7 +5,8 @@
 // DeepLabCut / DLTdv pixels with the calibration). Everything is computed before anything is
 // written, so a failing stage leaves no outputs; each file is then written atomically:
 // markers.csv, track.json (video), joints.csv, fit.json, strides.csv, cycles.csv, energy.csv,
-// summary.json and, with a video, overlay.mp4.
+// summary.json and, with a video, overlay.mp4; then report.html and figures/*.svg, built
+// from those files.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,7 @@ struct RunOptions {
   std::filesystem::path out_dir;
   bool force = false;
   bool overlay = true;  // write overlay.mp4 when a video is given
+  bool report = true;   // write report.html and figures/*.svg (html_report.h)
   void Check() const;   // exactly one of video / markers; a video needs camera and plane
 };
 

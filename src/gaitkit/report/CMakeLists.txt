@@ -1,6 +1,17 @@
-# What a user reads: the paper table (and later the overlay and report.html). One source per line.
+# What a user reads: the paper table, and the trial report (report.html and its figures). One
+# source per line.
 gaitkit_add_library(report
   SOURCES
+    figures_energy.cc
+    figures_kinematics.cc
+    figures_quality.cc
+    gnuplot_svg.cc
+    html_report.cc
+    leg_series.cc
+    overlay_stills.cc
     paper_report.cc
+    report_figure.cc
     source_paper.cc
-  DEPS gaitkit::config gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util)
+    trial_folder.cc
+  DEPS gaitkit::io gaitkit::camera gaitkit::config gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
+       ${OpenCV_LIBS})

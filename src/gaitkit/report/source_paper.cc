@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <utility>
 
 #include "gaitkit/dynamics/body_inertia.h"
 #include "gaitkit/dynamics/metabolic.h"
@@ -326,6 +327,29 @@ std::vector<PaperRow> RecomputeSourcePaper(const Subject& dove) {
   AddWalk(&rows, dove, "moderate", kModerateResults, kModerateWorkspace);
   AddModel(&rows, dove);
   return rows.Take();
+}
+
+std::vector<PaperGaitRow> PaperGaitRows() {
+  std::vector<PaperGaitRow> rows;
+  for (std::size_t i = 0; i < kTable1.size(); ++i) {
+    const Table1Test& t = kTable1[i];
+    rows.push_back({"Test " + std::to_string(i + 1), t.step_length_mm, t.step_frequency_hz,
+                    t.step_velocity_mm_s, t.mass_g});
+  }
+  rows.push_back({"Fujita (Table 5)", kFujitaStepLengthMm, kFujitaStepFrequencyHz,
+                  kFujitaStepVelocityMmS, kFujitaMassG});
+  return rows;
+}
+
+std::vector<PaperEnergyRow> PaperEnergyRows() {
+  std::vector<PaperEnergyRow> rows;
+  const std::pair<const char*, PaperWalkResults> walks[] = {{"slow", kSlowResults},
+                                                            {"moderate", kModerateResults}};
+  for (const auto& [gait, r] : walks) {
+    rows.push_back({gait, r.kinetic_energy_mj, r.power_mw, r.contact_time_s, r.metabolic_w,
+                    r.efficiency_percent});
+  }
+  return rows;
 }
 
 }  // namespace gaitkit

@@ -33,4 +33,20 @@ struct PaperRow {
 // "moderate" and the segments femur, tibiotarsus and tarsometatarsus.
 std::vector<PaperRow> RecomputeSourcePaper(const Subject& dove);
 
+// The paper's printed gait rows for comparison with a trial (the report): Table 1's four
+// tests and Fujita's doves (Table 5, mass from Table 6), as printed.
+struct PaperGaitRow {
+  std::string name;  // "Test 1" … "Test 4", "Fujita (Table 5)"
+  double step_length_mm, step_frequency_hz, step_velocity_mm_s, mass_g;
+};
+std::vector<PaperGaitRow> PaperGaitRows();
+
+// The paper's printed energy results of §4.3-4.4 for its slow and moderate walks.
+struct PaperEnergyRow {
+  std::string gait;  // "slow", "moderate"
+  double kinetic_energy_mj, mechanical_power_mw, contact_time_s, metabolic_power_w,
+      efficiency_percent;
+};
+std::vector<PaperEnergyRow> PaperEnergyRows();
+
 }  // namespace gaitkit

@@ -1,0 +1,139 @@
+#include "gaitkit/report/gnuplot_svg.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gaitkit/util/error.h"
+
+namespace gaitkit {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kPxPerMm = 96 / 25.4;  // CSS pixels, which SVG user units are
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A unique scratch folder, removed on destruction.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (fs::temp_directory_path() / "gaitkit_plot_XXXXXX").string();
+    Check(mkdtemp(pattern.data()) != nullptr, "report: cannot create a temporary folder in " +
+                                                  fs::temp_directory_path().string());
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void ReplaceAll(std::string* s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s->find(from); at != std::string::npos; at = s->find(from, at + to.size()))
+    s->replace(at, from.size(), to);
+}
+
+}  // namespace
+
+bool GnuplotAvailable() {
+  return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+}
+
+std::string GnuplotQuote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string RenderGnuplotSvg(const GnuplotFigure& figure) {
+  Check(GnuplotAvailable(),
+        "report: gnuplot is not installed (apt-get install gnuplot-nox); it draws the figures");
+  ScratchDir scratch;
+  const fs::path script = scratch.path() / "figure.gp", svg = scratch.path() / "figure.svg",
+                 err = scratch.path() / "stderr.txt";
+  const int width_px = static_cast<int>(std::lround(figure.width_mm * kPxPerMm));
+  const int height_px = static_cast<int>(std::lround(figure.height_mm * kPxPerMm));
+  std::ostringstream gp;
+  gp << "set terminal svg size " << width_px << "," << height_px
+     << " dynamic enhanced font 'DejaVu Sans,9' background rgb 'white'\n"
+     << "set output " << GnuplotQuote(svg.string()) << "\n"
+     << "set encoding utf8\nset datafile missing 'NaN'\n";
+  char number[32];
+  for (const auto& [name, rows] : figure.data) {
+    gp << "$" << name << " << EOD\n";
+    for (const std::vector<double>& row : rows) {
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (std::isfinite(row[i])) {
+          std::snprintf(number, sizeof number, "%.7g", row[i]);
+        } else {
+          std::snprintf(number, sizeof number, "NaN");
+        }
+        gp << (i ? " " : "") << number;
+      }
+      gp << "\n";
+    }
+    gp << "EOD\n";
+  }
+  gp << figure.script << "\nunset output\n";
+  {
+    std::ofstream out(script);
+    out << gp.str();
+    Check(static_cast<bool>(out), "report: cannot write " + script.string());
+  }
+  const std::string command =
+      "gnuplot " + GnuplotQuote(script.string()) + " 2>" + GnuplotQuote(err.string());
+  const int status = std::system(command.c_str());
+  std::string message = ReadAll(err);
+  if (message.size() > 600) message = message.substr(0, 600) + "…";
+  Check(status == 0 && fs::is_regular_file(svg) && fs::file_size(svg) > 0,
+        "report: gnuplot failed: " + message);
+  std::string text = ReadAll(svg);
+  // A journal size on the root element; the viewBox keeps the drawing scalable.
+  char size[96];
+  std::snprintf(size, sizeof size, "<svg width=\"%.0fmm\" height=\"%.0fmm\"", figure.width_mm,
+                figure.height_mm);
+  const std::size_t root = text.find("<svg");
+  Check(root != std::string::npos, "report: gnuplot wrote no <svg> element");
+  text.replace(root, 4, size);
+  return text;
+}
+
+std::string InlineSvg(const std::string& svg, const std::string& id_prefix) {
+  std::string s = svg;
+  const std::size_t root = s.find("<svg");
+  if (root != std::string::npos) s = s.substr(root);
+  // gnuplot's ids and their references: id='gp…', id="gp…", href='#gp…', url(#gp…).
+  ReplaceAll(&s, "id='gp", "id='" + id_prefix + "gp");
+  ReplaceAll(&s, "id=\"gp", "id=\"" + id_prefix + "gp");
+  ReplaceAll(&s, "#gp", "#" + id_prefix + "gp");
+  ReplaceAll(&s, "id=\"gnuplot_", "id=\"" + id_prefix + "gnuplot_");
+  for (const char* box : {"greybox", "textbox"}) {
+    ReplaceAll(&s, std::string("id='") + box, "id='" + id_prefix + box);
+    ReplaceAll(&s, std::string("#") + box, "#" + id_prefix + box);
+  }
+  // The page sizes the figure to its column; the mm size stays in the figures/ file.
+  const std::size_t w = s.find(" width=\"");
+  const std::size_t tag_end = s.find('>');
+  if (w != std::string::npos && w < tag_end) {
+    const std::size_t h_end = s.find('"', s.find(" height=\"", w) + 9);
+    s.erase(w, h_end + 1 - w);
+  }
+  return s;
+}
+
+}  // namespace gaitkit
