@@ -1,6 +1,7 @@
 #include "gaitkit/report/html_report.h"
 
-#include <chrono>
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -96,13 +97,10 @@ std::string WarningMeaning(const std::string& w) {
 }
 
 std::string SummaryDate(const fs::path& summary) {
-  std::error_code ec;
-  const auto written = fs::last_write_time(summary, ec);
-  if (ec) return "unknown";
-  const auto system = std::chrono::clock_cast<std::chrono::system_clock>(written);
-  const std::time_t tt = std::chrono::system_clock::to_time_t(system);
+  struct stat info {};
+  if (stat(summary.c_str(), &info) != 0) return "unknown";
   char b[64];
-  std::strftime(b, sizeof b, "%Y-%m-%d %H:%M UTC", std::gmtime(&tt));
+  std::strftime(b, sizeof b, "%Y-%m-%d %H:%M UTC", std::gmtime(&info.st_mtime));
   return b;
 }
 
