@@ -133,6 +133,9 @@ def main():
     parser.add_argument("--summary", required=True)
     parser.add_argument("--screenshot", required=True)
     parser.add_argument("--width", type=int, default=1100)
+    parser.add_argument("--part-height", type=int, default=0,
+                        help="also write the page in pieces this tall (SCREENSHOT.partK.png)")
+    parser.add_argument("--part-scale", type=float, default=1.0)
     parser.add_argument("--expect-warnings", action="store_true",
                         help="the trial has warnings: the page must show them first")
     parser.add_argument("--expect-all-figures", action="store_true",
@@ -164,6 +167,15 @@ def main():
         shot = browser.send("Page.captureScreenshot", {"format": "png"}, session=session)
         with open(args.screenshot, "wb") as f:
             f.write(base64.b64decode(shot["data"]))
+        # Optional pieces of the page (to look at, or a small picture for the README).
+        if args.part_height:
+            for k, top in enumerate(range(0, height, args.part_height)):
+                clip = {"x": 0, "y": top, "width": args.width,
+                        "height": min(args.part_height, height - top), "scale": args.part_scale}
+                part = browser.send("Page.captureScreenshot", {"format": "png", "clip": clip},
+                                    session=session)
+                with open(f"{args.screenshot[:-4]}.part{k}.png", "wb") as f:
+                    f.write(base64.b64decode(part["data"]))
         # Console errors: console.error/assert, uncaught exceptions, failed loads (Log domain).
         for e in browser.events:
             m, p = e.get("method"), e.get("params", {})

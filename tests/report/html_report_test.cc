@@ -87,8 +87,9 @@ TEST_F(ReportTest, EveryFigureIsDrawnFromAWholeTrial) {
   EXPECT_THAT(report.notes[0], HasSubstr("overlay frames left out"));
   // No script, no external resource: the page opens offline from the file.
   EXPECT_THAT(report.html, Not(HasSubstr("<script")));
-  EXPECT_THAT(report.html, Not(HasSubstr("http://")));
-  EXPECT_THAT(report.html, Not(HasSubstr("https://")));
+  // (The SVG namespace URIs are names, not resources.)
+  for (const char* fetch : {"src=\"http", "href=\"http", "href='http", "url(http", "@import"})
+    EXPECT_FALSE(report.html.find(fetch) != std::string::npos) << fetch;
 }
 
 TEST_F(ReportTest, NumbersInThePageAreSummaryJsons) {
@@ -207,7 +208,7 @@ TEST(ReportParts, InlinedSvgsKeepTheirIdsApart) {
   EXPECT_THAT(a, HasSubstr("id=\"a_gnuplot_plot_1\""));
   EXPECT_THAT(b, HasSubstr("id=\"b_gnuplot_plot_1\""));
   EXPECT_THAT(a, Not(HasSubstr("'#gp")));
-  EXPECT_THAT(a.substr(0, a.find('>')), Not(HasSubstr("width=")));
+  EXPECT_THAT(a.substr(0, a.find('>')), HasSubstr("style=\"max-width:1044px\""));
   f.script = "plot $nosuchblock using 1:2";
   EXPECT_THROW(RenderGnuplotSvg(f), Error);
 }

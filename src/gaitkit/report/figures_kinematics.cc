@@ -73,9 +73,8 @@ GnuplotFigure AnglesFigure(const TrialFolder& t) {
   std::ostringstream s;
   s << "set multiplot layout 1,3\nset xrange [0:100]\nset xtics 25\nset grid lc rgb '#dddddd'\n"
        "set style fill transparent solid 0.22 noborder\nset xlabel 'stride (%)'\n"
-       "set key top left samplen 1.5\n";
-  const char* titles[] = {"hip ({/Symbol q}_2)", "knee ({/Symbol q}_3)",
-                          "ankle ({/Symbol q}_4)"};
+       "set key bottom left samplen 1.5\n";
+  const char* titles[] = {"hip (θ_2)", "knee (θ_3)", "ankle (θ_4)"};
   for (int j = 0; j < 3; ++j) {
     s << "set title " << GnuplotQuote(titles[j]) << "\nset ylabel "
       << GnuplotQuote(j == 0 ? "joint angle (deg)" : "") << "\nunset arrow\n";
@@ -91,8 +90,8 @@ GnuplotFigure AnglesFigure(const TrialFolder& t) {
       const std::string c = Colour(LegColour(l)), d = "$c" + std::to_string(l);
       s << (l ? ", " : "") << d << " using 1:($" << mean_col << "-$" << sd_col << "):($"
         << mean_col << "+$" << sd_col << ") with filledcurves " << c << " notitle, " << d
-        << " using 1:" << mean_col << " with lines lw 1.8 " << c << " title "
-        << GnuplotQuote(legs[l] + (j == 0 ? " mean ± SD" : ""));
+        << " using 1:" << mean_col << " with lines lw 1.8 " << c
+        << (j == 0 ? " title " + GnuplotQuote(legs[l] + " mean ± SD") : std::string(" notitle"));
     }
     s << "\n";
   }
@@ -248,11 +247,12 @@ GnuplotFigure SticksFigure(const TrialFolder& t, std::vector<LegSeries>* cache) 
     ++drawn;
   }
   Check(drawn > 0, "no leg has a whole stride to draw");
-  f.height_mm = 22 + 34 * drawn;
+  // Equal axes: 12.2 spacings wide, 1.5 spacings per leg tall, plus the title and tics.
+  f.height_mm = 20 + kDoubleColumnMm * 1.5 * drawn / 12.2;
   s << "set title 'each leg at 0, 10, … 100 % of its first whole stride (hip at the top; stance "
        "green, swing orange); the walk is to the right'\n"
        "set size ratio -1\nunset ytics\nset xtics (";
-  for (int k = 0; k <= 10; ++k) s << (k ? ", " : "") << "'" << 10 * k << " %' " << k * spacing;
+  for (int k = 0; k <= 10; ++k) s << (k ? ", " : "") << "'" << 10 * k << " %%' " << k * spacing;  // tic labels are formats
   s << ")\nset key off\nset border 0\nset xrange [" << -1.6 * spacing << ":" << 10.6 * spacing
     << "]\nplot ";
   for (std::size_t l = 0, first = 1; l < legs.size(); ++l) {
@@ -277,7 +277,8 @@ GnuplotFigure WorkspaceFigure(const TrialFolder& t, std::vector<LegSeries>* cach
   f.height_mm = 75;
   std::ostringstream s;
   s << "set multiplot layout 1," << legs.size() << "\nset size ratio -1\nset grid lc rgb "
-       "'#dddddd'\nset xlabel 'foot - hip, forward (mm)'\nset key bottom right\n";
+       "'#dddddd'\nset xlabel 'foot - hip, forward (mm)'\nset key top left\n"
+       "set offsets 0, 0, 25, 0\n";  // room above the hip for the key
   for (std::size_t l = 0; l < legs.size(); ++l) {
     const LegSeries& leg = legs[l];
     Rows stance, swing;
@@ -333,7 +334,7 @@ GnuplotFigure HipFigure(const TrialFolder& t, std::vector<LegSeries>* cache) {
   std::ostringstream s;
   s << "set multiplot layout 2,1\nset grid lc rgb '#dddddd'\nset key top right horizontal\n"
     << arrows.str() << "set title 'hip height (dotted lines: touchdowns bounding whole strides)'\n"
-    << "set ylabel 'hip height (mm)'\nunset xlabel\nplot ";
+    << "set ylabel 'hip y (mm)'\nunset xlabel\nplot ";
   for (std::size_t l = 0; l < legs.size(); ++l) {
     s << (l ? ", " : "") << "$h" << l << " using 1:2 with lines lw 1.5 "
       << Colour(LegColour(l)) << " title " << GnuplotQuote(legs[l].leg + " hip");
@@ -377,7 +378,7 @@ std::vector<ReportFigure> KinematicsFigures(const TrialFolder& t) {
                            "the source paper draws it (§4.1).",
                            [&] { return WorkspaceFigure(t, &cache); }));
   out.push_back(DrawFigure("hip_height_speed", kSection, "Hip height and forward speed",
-                           "The fitted hip's height above the levelled floor and its forward "
+                           "The fitted hip's height (y of joints.csv's sagittal frame) and its forward "
                            "speed (5-frame central difference) over time; dotted: the "
                            "touchdowns that bound each whole stride; dashed: the mean velocity.",
                            [&] { return HipFigure(t, &cache); }));

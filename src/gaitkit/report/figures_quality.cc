@@ -54,7 +54,7 @@ GnuplotFigure MarkerFigure(const TrialFolder& t) {
        "set title 'frames in which each marker was found'\nset ylabel 'found (%)'\n"
        "set yrange [0:105]\nset xrange [-0.6:"
     << names.size() - 0.4 << "]\nset xtics (" << tics.str()
-    << ") rotate by -45 font ',7'\nset boxwidth 0.7\nplot $share using 1:2 with boxes lc rgb "
+    << ") rotate by -45 font ',7' noenhanced\nset boxwidth 0.7\nplot $share using 1:2 with boxes lc rgb "
        "'#1f77b4'\n"
        "set title 'confidence of the found markers'\nset ylabel 'marker-frames'\n"
        "set xlabel 'confidence'\nset xtics auto norotate font ',9'\nset xrange [0:1]\n"

@@ -126,12 +126,16 @@ std::string InlineSvg(const std::string& svg, const std::string& id_prefix) {
     ReplaceAll(&s, std::string("id='") + box, "id='" + id_prefix + box);
     ReplaceAll(&s, std::string("#") + box, "#" + id_prefix + box);
   }
-  // The page sizes the figure to its column; the mm size stays in the figures/ file.
+  // The page sizes the figure to its column, a one-column figure to about half the page;
+  // the mm size stays in the figures/ file.
   const std::size_t w = s.find(" width=\"");
   const std::size_t tag_end = s.find('>');
   if (w != std::string::npos && w < tag_end) {
+    const double width_mm = std::atof(s.c_str() + w + 8);
     const std::size_t h_end = s.find('"', s.find(" height=\"", w) + 9);
-    s.erase(w, h_end + 1 - w);
+    char style[64];
+    std::snprintf(style, sizeof style, " style=\"max-width:%.0fpx\"", 6.0 * width_mm);
+    s.replace(w, h_end + 1 - w, style);
   }
   return s;
 }

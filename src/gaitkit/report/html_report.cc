@@ -41,6 +41,7 @@ std::string Escape(const std::string& text) {
 }
 
 std::string Fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "—";  // not measured (an empty cell)
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", decimals, v);
   return b;
@@ -75,6 +76,10 @@ std::string WarningMeaning(const std::string& w) {
   if (has("never touched down"))
     return "That foot has no stance: its strides, duty factor and the trial's double support are "
            "not measured, and the footfall diagram shows an empty row for it.";
+  if (has("matched nothing"))
+    return "That marker gives no position in any frame: where it is its leg's hip, the other "
+           "leg's hip marker stands in for it (fit.json says so); if it should be visible, check "
+           "its colour rule in the subject file.";
   if (has("never lifted off"))
     return "That foot stood the whole clip: it gives no stride, and the trial's means rest on "
            "the other legs.";
