@@ -6,7 +6,7 @@
 #   browser_test.sh GAITKIT SOURCE_DIR SCREENSHOT_DIR CASE
 # CASE: a bundled sample (dove_slow, dove_moderate, robot_walk: video in, every figure drawn),
 # partial (the first 0.55 s of dove_slow's points: under one whole stride), foot_never_lands
-# (dove_slow's points with the right leg's markers raised 40 mm), or broken (a page with a
+# (dove_slow's points with the right leg sliding forward, never still), or broken (a page with a
 # console error and a missing image, which the check must reject).
 set -euo pipefail
 gaitkit="$1" src="$2" shots="$3" case="$4"
@@ -35,8 +35,9 @@ case "$case" in
     grep -q 'class="left-out"' "$work/out/report.html"
     ;;
   foot_never_lands)
-    # y_mm is column 9; the right leg's markers 40 mm up keep its foot off the floor.
-    awk -F, 'BEGIN { OFS = "," } NR > 1 && $4 == "right" && $9 != "" { $9 += 40 } { print }' \
+    # x_mm is column 8; the right leg's markers sliding forward at 400 mm/s keep its foot from
+    # ever standing still (the gait stage's touchdown needs it under 50 mm/s).
+    awk -F, 'BEGIN { OFS = "," } NR > 1 && $4 == "right" && $8 != "" { $8 += 400 * $2 } { print }' \
       "$truth" >"$work/lifted.csv"
     "$gaitkit" run --subject "$src/pipelines/dove.yaml" --markers "$work/lifted.csv" \
       -o "$work/out" >"$work/run.txt"
