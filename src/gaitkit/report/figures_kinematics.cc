@@ -204,11 +204,15 @@ GnuplotFigure SticksFigure(const TrialFolder& t, std::vector<LegSeries>* cache) 
   std::ostringstream s;
   int drawn = 0;
   double spacing = 0;
+  std::string without_stride;  // legs not drawn: said in the title
   for (std::size_t l = 0; l < legs.size(); ++l) {
     const LegSeries& leg = legs[l];
     const auto stride = std::find_if(strides.begin(), strides.end(),
                                      [&](const StrideRow& r) { return r.leg == leg.leg; });
-    if (stride == strides.end()) continue;
+    if (stride == strides.end()) {
+      without_stride += (without_stride.empty() ? "" : ", ") + leg.leg;
+      continue;
+    }
     double lengths[3];
     for (int i = 0; i < 3; ++i) {
       const auto mm = JsonNumberAt(t.summary, "link_lengths_mm." + leg.leg + "." + g.segments[i]);
@@ -250,7 +254,8 @@ GnuplotFigure SticksFigure(const TrialFolder& t, std::vector<LegSeries>* cache) 
   // Equal axes: 12.2 spacings wide, 1.5 spacings per leg tall, plus the title and tics.
   f.height_mm = 20 + kDoubleColumnMm * 1.5 * drawn / 12.2;
   s << "set title 'each leg at 0, 10, … 100 % of its first whole stride (hip at the top; stance "
-       "green, swing orange); the walk is to the right'\n"
+       "green, swing orange); the walk is to the right"
+    << (without_stride.empty() ? "" : "; no whole stride: " + without_stride) << "'\n"
        "set size ratio -1\nunset ytics\nset xtics (";
   for (int k = 0; k <= 10; ++k) s << (k ? ", " : "") << "'" << 10 * k << " %%' " << k * spacing;  // tic labels are formats
   s << ")\nset key off\nset border 0\nset xrange [" << -1.6 * spacing << ":" << 10.6 * spacing

@@ -83,6 +83,11 @@ std::string WarningMeaning(const std::string& w) {
   if (has("never lifted off"))
     return "That foot stood the whole clip: it gives no stride, and the trial's means rest on "
            "the other legs.";
+  if (has("no measured contact time"))
+    return "Eq. 9 needs the contact time: the metabolic power and the efficiency are not given.";
+  if (has("mechanical power"))
+    return "The mechanical power is not a per-stride mean: compare it with the paper's values "
+           "with care.";
   if (has("whole stride") || has("fewer than 2"))
     return "The means rest on fewer than two strides: no SD or interval, and the Table 1 row "
            "is not a trial average.";
