@@ -73,7 +73,7 @@ GnuplotFigure AnglesFigure(const TrialFolder& t) {
   std::ostringstream s;
   s << "set multiplot layout 1,3\nset xrange [0:100]\nset xtics 25\nset grid lc rgb '#dddddd'\n"
        "set style fill transparent solid 0.22 noborder\nset xlabel 'stride (%)'\n"
-       "set key bottom left samplen 1.5\n";
+       "set key top center samplen 1.5\n";
   const char* titles[] = {"hip (θ_2)", "knee (θ_3)", "ankle (θ_4)"};
   for (int j = 0; j < 3; ++j) {
     s << "set title " << GnuplotQuote(titles[j]) << "\nset ylabel "
