@@ -62,7 +62,7 @@ std::string GnuplotQuote(const std::string& text) {
 
 std::string RenderGnuplotSvg(const GnuplotFigure& figure) {
   Check(GnuplotAvailable(),
-        "report: gnuplot is not installed (apt-get install gnuplot-nox); it draws the figures");
+        "report: gnuplot is not installed (apt-get install gnuplot, or scripts/install_deps.sh); it draws the figures");
   ScratchDir scratch;
   const fs::path script = scratch.path() / "figure.gp", svg = scratch.path() / "figure.svg",
                  err = scratch.path() / "stderr.txt";
