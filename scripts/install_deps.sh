@@ -19,6 +19,8 @@ GAITKIT_PACKAGES=(
   clang libclang-rt-14-dev llvm      # libFuzzer targets of every text reader (scripts/fuzz.sh); llvm-symbolizer
   python3 snakemake                  # gaitkit study: pipelines/Snakefile (and its tests)
   slurm-wlm munge                    # the SLURM test's one-node cluster on localhost
+  gnuplot                            # the report's figures (report.html, figures/*.svg)
+  chromium python3                   # the report's browser test (headless Chromium over DevTools)
 )
 
 missing=()

@@ -125,3 +125,16 @@ add_test(NAME install_consumer
 set_tests_properties(study_workflow study_slurm install_consumer PROPERTIES
                      RUN_SERIAL TRUE TIMEOUT 900)
 set_tests_properties(study_slurm PROPERTIES SKIP_RETURN_CODE 77)
+gaitkit_add_test(report_test
+  SOURCES report/html_report_test.cc
+  DEPS gaitkit::report nlohmann_json::nlohmann_json)
+target_compile_definitions(report_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
+add_dependencies(report_test gaitkit)
+# The report in headless Chromium (Debian's chromium), one ctest per case; screenshots in
+# <build>/report_screenshots/.
+foreach(report_case dove_slow dove_moderate robot_walk partial foot_never_lands broken)
+  add_test(NAME report_browser_${report_case}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/report/browser_test.sh $<TARGET_FILE:gaitkit>
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report_screenshots ${report_case})
+  set_tests_properties(report_browser_${report_case} PROPERTIES TIMEOUT 300)
+endforeach()

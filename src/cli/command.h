@@ -29,6 +29,7 @@ Command TrackCommand();
 Command FitCommand();
 Command RunCommand();
 Command ExportCommand();
+Command ReportCommand();
 Command StudyCommand();
 
 }  // namespace gaitkit::cli

@@ -8,6 +8,7 @@
 #include "gaitkit/io/mot_writer.h"
 #include "gaitkit/io/trc_writer.h"
 #include "gaitkit/pipeline/gait_tables.h"
+#include "gaitkit/report/html_report.h"
 #include "gaitkit/report/overlay_video.h"
 #include "gaitkit/util/error.h"
 
@@ -58,10 +59,30 @@ void WriteDlc(const TrialResults& r, StagedFolder& folder, const std::string& na
   folder.WriteFile(name, DeepLabCutCsvText(r.markers));
 }
 
+// The trial report, built from the files already in the staging folder (as `gaitkit report`
+// builds it from a finished folder): the figures first, the page last.
+void WriteReportPage(const TrialResults&, StagedFolder& folder, const std::string& name) {
+  const TrialReport report = BuildTrialReport(folder.StagingDir());
+  std::error_code ec;
+  std::filesystem::create_directories(folder.StagingPath("figures"), ec);
+  Check(!ec, folder.FinalPath("figures").string() + ": cannot be created: " + ec.message());
+  for (const ReportFigure& f : report.figures) {
+    if (f.Drawn()) folder.WriteFile("figures/" + f.id + ".svg", f.svg);
+  }
+  folder.WriteFile(name, report.html);
+}
+// figures/ is written with report.html; its own entry registers the name (for --force and the
+// carry-over rule) and checks that the folder is there.
+void CheckFiguresWritten(const TrialResults&, StagedFolder& folder, const std::string& name) {
+  Check(std::filesystem::is_directory(folder.StagingPath(name)),
+        folder.FinalPath(name).string() + ": the report's figures were not written");
+}
+
 bool Always(const TrialResults&) { return true; }
 bool MarkersMade(const TrialResults& r) { return r.write_markers; }
 bool Tracked(const TrialResults& r) { return r.track.has_value(); }
 bool OverlayWanted(const TrialResults& r) { return r.overlay && !r.video.empty(); }
+bool ReportWanted(const TrialResults& r) { return r.report; }
 
 // THE table: one entry per output file, in writing order.
 const std::vector<OutputFile> kOutputs = {
@@ -89,6 +110,10 @@ const std::vector<OutputFile> kOutputs = {
      WriteDlc},
     {"overlay.mp4", OutputStage::kReport, "the video with the fitted legs drawn over it",
      OverlayWanted, WriteOverlay},
+    {"report.html", OutputStage::kReport, "the trial report: warnings, Table 1, figures, stills",
+     ReportWanted, WriteReportPage},
+    {"figures", OutputStage::kReport, "the report's figures as SVG files", ReportWanted,
+     CheckFiguresWritten},
 };
 
 const OutputFile* Find(const std::string& name) {

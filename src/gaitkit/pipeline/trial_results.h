@@ -35,6 +35,7 @@ struct TrialResults {
   std::optional<TrialEnergy> energy;     // energy stage
   std::optional<nlohmann::json> summary;  // summary.json, built from the structs above
   bool overlay = false;                   // overlay.mp4 wanted (needs the video and the fit)
+  bool report = false;                    // report.html and figures/ wanted (last: read the rest)
 };
 
 }  // namespace gaitkit

@@ -39,6 +39,7 @@ RunResult RunTrial(const RunOptions& options) {
   TrialResults results;
   results.video = options.video;
   results.overlay = from_video && options.overlay;
+  results.report = options.report;
   results.write_markers = !markers_in_place;
   if (from_video) results.track.emplace();  // filled by the track stage below
   const std::vector<const OutputFile*> plan =

@@ -6,7 +6,7 @@
 // written, so a failing stage leaves no outputs; each file is then written atomically:
 // markers.csv, track.json (video), joints.csv, fit.json, strides.csv, cycles.csv, energy.csv,
 // summary.json, the exports trial.trc, angles.mot and dlc.csv (io/), and, with a video,
-// overlay.mp4.
+// overlay.mp4; then report.html and figures/*.svg, built from those files.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -27,6 +27,7 @@ struct RunOptions {
   std::filesystem::path out_dir;
   bool force = false;
   bool overlay = true;  // write overlay.mp4 when a video is given
+  bool report = true;   // write report.html and figures/*.svg (html_report.h)
   void Check() const;   // exactly one of video / markers; a video needs camera and plane
 };
 
