@@ -12,6 +12,7 @@
 #include <optional>
 #include <tuple>
 
+#include "gaitkit/fit/banded_covariance.h"
 #include "gaitkit/fit/cost_functions.h"
 #include "gaitkit/geometry/planar_leg_ik.h"
 #include "gaitkit/util/error.h"
@@ -381,7 +382,33 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
   if (options.compute_angle_sd) {
     for (int k = 0; k < n; ++k) blocks.push_back({q[k].data(), q[k].data()});
   }
+  // First the exact band form (fit/banded_covariance.h), linear in the frames; should JᵀJ be
+  // singular to working precision there, ceres::Covariance's rank-revealing sparse QR decides.
+  bool covariance_done = false;
   if (!blocks.empty()) {
+    std::vector<double*> band, border;
+    for (int k = 0; k < n; ++k) band.push_back(q[k].data()), band.push_back(hip[k].data());
+    if (held.size() < 3) border.push_back(lengths.data());
+    BandedCovariance banded;
+    if (ComputeBandedCovariance(&problem, band, border, &banded)) {
+      const int dof =
+          std::max(1, summary.num_residuals_reduced - summary.num_effective_parameters_reduced);
+      const double variance_factor = 2 * summary.final_cost / dof;
+      // The lengths' tangent coordinates are the fitted lengths, in order.
+      for (int s = 0, t = 0; s < 3 && held.size() < 3; ++s) {
+        if (!fitted[s]) continue;
+        result.link_lengths_sd_m[s] = std::sqrt(banded.border_variance[t++] * variance_factor);
+      }
+      if (options.compute_angle_sd) {
+        for (int k = 0; k < n; ++k) {
+          for (int j = 0; j < 3; ++j)
+            result.q_sd[k][j] = std::sqrt(banded.band_variance[5 * k + j] * variance_factor);
+        }
+      }
+      covariance_done = true;
+    }
+  }
+  if (!blocks.empty() && !covariance_done) {
     ceres::Covariance::Options cov_options;
     cov_options.algorithm_type = ceres::SPARSE_QR;
     ceres::Covariance covariance(cov_options);
