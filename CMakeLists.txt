@@ -53,6 +53,7 @@ function(gaitkit_add_library name)
 endfunction()
 
 add_subdirectory(src/gaitkit/util)
+add_subdirectory(src/gaitkit/video)
 add_subdirectory(src/gaitkit/geometry)
 add_subdirectory(src/gaitkit/camera)
 add_subdirectory(src/gaitkit/detect)

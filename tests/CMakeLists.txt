@@ -11,7 +11,7 @@ function(gaitkit_add_test name)
 endfunction()
 
 gaitkit_add_test(util_test
-  SOURCES util/yaml_reader_test.cc util/atomic_file_test.cc util/stats_test.cc
+  SOURCES util/yaml_reader_test.cc util/atomic_file_test.cc util/stats_test.cc util/progress_test.cc
   DEPS gaitkit::util)
 gaitkit_add_test(geometry_test
   SOURCES geometry/dh_chain_test.cc geometry/planar_leg_ik_test.cc geometry/workspace_test.cc
@@ -50,7 +50,7 @@ gaitkit_add_test(track_test
 target_compile_definitions(track_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
 add_dependencies(track_test gaitkit)
 gaitkit_add_test(fit_test
-  SOURCES fit/leg_fit_test.cc
+  SOURCES fit/leg_fit_test.cc fit/banded_covariance_test.cc
   DEPS gaitkit::fit gaitkit::synth)
 gaitkit_add_test(synth_test
   SOURCES synth/synthetic_gait_test.cc synth/renderer_test.cc
@@ -82,3 +82,6 @@ add_dependencies(run_cli_test gaitkit)
 gaitkit_add_test(tag_track_test
   SOURCES track/tag_marker_tracker_test.cc pipeline/track_tags_test.cc
   DEPS gaitkit::track gaitkit::pipeline nlohmann_json::nlohmann_json)
+gaitkit_add_test(video_test
+  SOURCES video/video_io_test.cc
+  DEPS gaitkit::video)

@@ -33,6 +33,9 @@ Command RunCommand() {
             sub->add_option("-o,--out", *out, "Output folder")->required();
             sub->add_flag("--force", o->force, "Overwrite existing outputs");
             sub->add_flag("--no-overlay", *no_overlay, "Do not write overlay.mp4");
+            sub->add_option("--overlay-scale", o->overlay_scale,
+                            "overlay.mp4's size relative to the video, in (0, 1] (default 1; "
+                            "0.5 encodes a quarter of the pixels)");
             return [=] {
               RunOptions options = *o;
               options.subject = *subject, options.camera = *camera, options.plane = *plane;

@@ -9,5 +9,5 @@ gaitkit_add_library(pipeline
     trial_energy.cc
     trial_fit.cc
     trial_run.cc
-  DEPS gaitkit::report gaitkit::io gaitkit::config gaitkit::camera gaitkit::fit gaitkit::track gaitkit::synth gaitkit::dynamics gaitkit::gait gaitkit::geometry gaitkit::util
+  DEPS gaitkit::report gaitkit::io gaitkit::config gaitkit::camera gaitkit::fit gaitkit::track gaitkit::synth gaitkit::dynamics gaitkit::gait gaitkit::geometry gaitkit::util gaitkit::video
        ${OpenCV_LIBS})

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include <optional>
 
 #include "gaitkit/fit/planar_leg_model.h"
 #include "gaitkit/geometry/planar_leg_ik.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/progress.h"
+#include "gaitkit/video/frame_reader.h"
+#include "gaitkit/video/piped_video_writer.h"
 
 namespace gaitkit {
 namespace {
@@ -23,18 +25,40 @@ cv::Point2f ToCv(const Eigen::Vector2d& p) {
 
 void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
                        const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
-                       const std::filesystem::path& out, bool force) {
+                       const std::filesystem::path& out, bool force,
+                       const OverlayOptions& options) {
   namespace fs = std::filesystem;
   Check(force || !fs::exists(out), out.string() + ": already exists; pass --force to overwrite it");
-  cv::VideoCapture capture(video.string());
-  Check(capture.isOpened(), video.string() + ": cannot be opened as a video");
-  const double fps = capture.get(cv::CAP_PROP_FPS);
-  const cv::Size size(static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH)),
-                      static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT)));
+  Check(options.scale > 0 && options.scale <= 1,
+        "overlay scale must be in (0, 1], got " + std::to_string(options.scale));
+  // Frames kept from tracking when they all fit in memory; otherwise the video again.
+  const FrameCache* cache =
+      options.frames && !options.frames->overflowed() && !options.frames->frames().empty()
+          ? options.frames
+          : nullptr;
+  Check(!cache || cache->scale() == options.scale,
+        "overlay: the kept frames are at another scale than the overlay");
+  std::optional<FrameReader> capture;
+  if (!cache) capture.emplace(video);
+  const double fps = capture ? capture->fps() : fit.time_s.size() > 1
+                                                    ? (fit.time_s.size() - 1) /
+                                                          (fit.time_s.back() - fit.time_s.front())
+                                                    : 30.0;
+  const cv::Size size = cache ? cache->frames().front().size()
+                              : OverlayFrameSize({capture->width(), capture->height()},
+                                                 options.scale);
+  const double scale = options.scale;
   const fs::path tmp = out.parent_path() / (out.stem().string() + ".tmp-gaitkit.mp4");
-  cv::VideoWriter writer(tmp.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
-                         fps > 0 ? fps : 30.0, size);
-  Check(writer.isOpened(), out.string() + ": cannot open an H.264 (avc1) writer");
+  // A failure part-way leaves no half-written file behind.
+  struct RemoveUnlessDone {
+    fs::path path;
+    bool done = false;
+    ~RemoveUnlessDone() {
+      std::error_code ec;
+      if (!done) fs::remove(path, ec);
+    }
+  } tmp_guard{tmp};
+  PipedVideoWriter writer(tmp, size, fps > 0 ? fps : 30.0);
 
   const PlanarLeg leg_geometry = PlanarLeg::FromChain(subject.chain);
   const PlanarLegFrames frames = PlanarLegFrames::FromChain(subject.chain);
@@ -59,7 +83,20 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
 
   Progress progress("overlay " + out.filename().string(), static_cast<int>(fit.time_s.size()));
   cv::Mat image;
-  for (int f = 0; capture.read(image); ++f) {
+  auto next = [&](int f) {
+    if (cache) {
+      if (f >= static_cast<int>(cache->frames().size())) return false;
+      image = cache->frames()[f].clone();  // drawn into: the kept frame stays clean
+      return true;
+    }
+    if (!capture->Read(&image)) return false;
+    image = ResizeForOverlay(image, size);
+    return true;
+  };
+  // Pixel positions and line sizes shrink with the overlay; nothing thinner than a pixel.
+  auto px = [&](const cv::Point2f& p) { return cv::Point2f(p.x * scale, p.y * scale); };
+  auto thick = [&](int t) { return std::max(1, static_cast<int>(std::lround(t * scale))); };
+  for (int f = 0; next(f); ++f) {
     if (f < static_cast<int>(fit.time_s.size())) {
       std::string phases;
       for (std::size_t rank = 0; rank < order.size(); ++rank) {
@@ -75,7 +112,7 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
           const Eigen::Vector2d sagittal = leg.hip_m[f] + Eigen::Vector2d(x, y);
           try {
             joints.push_back(
-                ToCv(plane.PlaneToPixel({sign * sagittal.x(), sagittal.y()}, lateral)));
+                px(ToCv(plane.PlaneToPixel({sign * sagittal.x(), sagittal.y()}, lateral))));
           } catch (const Error&) {
             joints.clear();  // behind the camera: nothing sensible to draw
             break;
@@ -84,30 +121,35 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
         const int thickness = rank + 1 == order.size() ? 3 : 2;
         const cv::Scalar colour = stance ? kStanceBgr : kSwingBgr;
         for (std::size_t j = 1; j < joints.size(); ++j)
-          cv::line(image, joints[j - 1], joints[j], colour, thickness, cv::LINE_AA);
+          cv::line(image, joints[j - 1], joints[j], colour, thick(thickness), cv::LINE_AA);
         for (const cv::Point2f& p : joints)
-          cv::circle(image, p, thickness + 1, colour, -1, cv::LINE_AA);
+          cv::circle(image, p, thick(thickness + 1), colour, -1, cv::LINE_AA);
         phases += "  " + leg.leg + (stance ? ": stance" : ": swing");
       }
       for (const MarkerRow* r : markers_of[f]) {
-        cv::circle(image, cv::Point2f(static_cast<float>(r->u_px), static_cast<float>(r->v_px)), 6,
-                   kMarkerBgr, 1, cv::LINE_AA);
+        cv::circle(image,
+                   px(cv::Point2f(static_cast<float>(r->u_px), static_cast<float>(r->v_px))),
+                   thick(6), kMarkerBgr, 1, cv::LINE_AA);
       }
       char text[160];
       std::snprintf(text, sizeof text, "frame %d  t = %.3f s", f, fit.time_s[f]);
       for (int pass = 0; pass < 2; ++pass) {  // dark outline, then white text: legible anywhere
         const cv::Scalar c = pass ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0);
         const int t = pass ? 1 : 4;
-        cv::putText(image, text, {12, 28}, cv::FONT_HERSHEY_SIMPLEX, 0.7, c, t, cv::LINE_AA);
-        cv::putText(image, phases, {12, 56}, cv::FONT_HERSHEY_SIMPLEX, 0.6, c, t, cv::LINE_AA);
+        const cv::Point2f at1 = px({12, 28}), at2 = px({12, 56});
+        cv::putText(image, text, at1, cv::FONT_HERSHEY_SIMPLEX, 0.7 * scale, c, thick(t),
+                    cv::LINE_AA);
+        cv::putText(image, phases, at2, cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, c, thick(t),
+                    cv::LINE_AA);
       }
     }
-    writer.write(image);
+    writer.Write(image);
     progress.Update(f + 1);
   }
-  writer.release();
+  writer.Close();
   std::error_code ec;
   fs::rename(tmp, out, ec);
+  tmp_guard.done = !ec;
   if (ec) {
     fs::remove(tmp, ec);
     throw Error(out.string() + ": cannot move the finished overlay into place");

@@ -15,14 +15,26 @@
 #include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
+#include "gaitkit/video/frame_cache.h"
 
 namespace gaitkit {
 
-// Streams `video` frame by frame into `out` (H.264, written to a temporary name and renamed
-// when complete; never over an existing file unless `force`). Frames beyond the fit are
-// copied without drawing. Throws Error for a video that cannot be read or written.
+struct OverlayOptions {
+  // The overlay's size relative to the video (0.5: half the width and height, a quarter of
+  // the pixels to encode); the drawing scales with it.
+  double scale = 1.0;
+  // The frames as decoded for tracking (at `scale`), so the video is not decoded again;
+  // null, or overflowed, decodes `video` (on its own thread).
+  const FrameCache* frames = nullptr;
+};
+
+// Streams the frames into `out` (H.264 from an ffmpeg process with x264's veryfast preset,
+// video/piped_video_writer.h; written to a temporary name and renamed when complete; never
+// over an existing file unless `force`). Frames beyond the fit are copied without drawing.
+// Throws Error for a video that cannot be read or written.
 void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
                        const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
-                       const std::filesystem::path& out, bool force);
+                       const std::filesystem::path& out, bool force,
+                       const OverlayOptions& options = {});
 
 }  // namespace gaitkit

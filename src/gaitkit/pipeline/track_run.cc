@@ -15,6 +15,7 @@
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/progress.h"
 #include "gaitkit/util/units.h"
+#include "gaitkit/video/frame_reader.h"
 
 namespace gaitkit {
 namespace {
@@ -37,22 +38,20 @@ double PlaneScale(const WalkingPlane& plane) {
 }  // namespace
 
 std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& plane,
-                                  const std::filesystem::path& video, TrackReport* report) {
+                                  const std::filesystem::path& video, TrackReport* report,
+                                  const FrameCallback& on_frame) {
   Check(std::filesystem::exists(video), video.string() + ": file not found");
-  cv::VideoCapture capture(video.string());
-  Check(capture.isOpened(), video.string() +
-                                ": cannot be opened as a video (corrupt, or a "
-                                "codec FFmpeg does not know?)");
-  const int width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
-  const int height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
+  FrameReader capture(video);
+  const int width = capture.width();
+  const int height = capture.height();
   Check(width == plane.camera.width_px && height == plane.camera.height_px,
         video.string() + ": frames are " + std::to_string(width) + "x" + std::to_string(height) +
             " px but the calibration is for " + std::to_string(plane.camera.width_px) + "x" +
             std::to_string(plane.camera.height_px) + " px: the wrong calibration for this video?");
-  report->fps = capture.get(cv::CAP_PROP_FPS);
+  report->fps = capture.fps();
   Check(report->fps > 0 && std::isfinite(report->fps),
         video.string() + ": the container states no frame rate");
-  report->frames_expected = std::max(0, static_cast<int>(capture.get(cv::CAP_PROP_FRAME_COUNT)));
+  report->frames_expected = capture.frame_count();
 
   // Coloured dots and AprilTags go to their own trackers; `colour_index` and `tag_index`
   // map each tracker's markers back to the subject's order.
@@ -109,13 +108,7 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
   std::vector<int> visible_frames(markers.size(), 0);
   cv::Mat frame;
   for (int f = 0;; ++f) {
-    bool ok = false;
-    try {
-      ok = capture.read(frame);
-    } catch (const cv::Exception&) {
-      ok = false;
-    }
-    if (!ok || frame.empty()) break;
+    if (!capture.Read(&frame)) break;  // the end, or a frame that failed to decode
     std::vector<MarkerRow> frame_rows;
     for (const MarkerSpec& m : markers) {
       frame_rows.push_back(
@@ -161,6 +154,7 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
       rows.push_back(std::move(frame_rows[i]));
     }
     report->frames_read = f + 1;
+    if (on_frame) on_frame(f, frame);
     progress.Update(f + 1);
   }
   Check(report->frames_read > 0, video.string() + ": no frame could be decoded");

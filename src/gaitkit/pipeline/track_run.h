@@ -6,6 +6,8 @@
 // frames missing and warnings. Frames are streamed.
 
 #include <filesystem>
+#include <functional>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -29,9 +31,12 @@ struct TrackReport {
 // on the leg facing the camera whose colour matches nothing in the whole video (naming the
 // marker and its hue/saturation/value rule; on the far leg, which the body may hide
 // throughout, that is a warning). A video that ends early is kept up to where it broke, with
-// a warning.
+// a warning. Frames are decoded on their own thread (video/frame_reader.h); `on_frame`, when
+// given, sees each decoded frame after it is tracked (e.g. to keep it for the overlay).
+using FrameCallback = std::function<void(int frame, const cv::Mat& bgr)>;
 std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& plane,
-                                  const std::filesystem::path& video, TrackReport* report);
+                                  const std::filesystem::path& video, TrackReport* report,
+                                  const FrameCallback& on_frame = {});
 
 // TrackVideo, then markers.csv and track.json into out_dir (atomically; never over existing
 // files unless `force`).

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "gaitkit/gait/cycle_normalization.h"
@@ -19,6 +20,7 @@
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/json_number.h"
 #include "gaitkit/util/units.h"
+#include "gaitkit/video/frame_cache.h"
 
 namespace gaitkit {
 namespace fs = std::filesystem;
@@ -42,6 +44,9 @@ void RunOptions::Check() const {
   gaitkit::Check(camera.empty() == plane.empty(),
                  "run: --camera and --plane go together (the plane is calibrated with the camera)");
   gaitkit::Check(!out_dir.empty(), "run: -o DIR is required");
+  gaitkit::Check(overlay_scale > 0 && overlay_scale <= 1,
+                 "run: --overlay-scale must be in (0, 1] (0.5: half the width and height), got " +
+                     std::to_string(overlay_scale));
 }
 
 RunResult RunTrial(const RunOptions& options) {
@@ -82,8 +87,14 @@ RunResult RunTrial(const RunOptions& options) {
   std::vector<std::string> warnings;
   TrackReport track;
   double tracked_fraction = 0;
+  // The overlay draws on the frames decoded here rather than decoding the video twice.
+  std::optional<FrameCache> frames;
+  if (from_video && options.overlay)
+    frames.emplace(options.overlay_scale, options.overlay_cache_bytes);
   if (from_video) {
-    rows = TrackVideo(subject, *plane, options.video, &track);
+    rows = TrackVideo(subject, *plane, options.video, &track,
+                      frames ? FrameCallback([&](int f, const cv::Mat& bgr) { frames->Add(f, bgr); })
+                             : FrameCallback());
     tracked_fraction = track.tracked_fraction;
     warnings.insert(warnings.end(), track.warnings.begin(), track.warnings.end());
   } else {
@@ -202,7 +213,7 @@ RunResult RunTrial(const RunOptions& options) {
   lap("write");
   if (from_video && options.overlay) {
     WriteOverlayVideo(subject, *plane, fit, rows, options.video, options.out_dir / "overlay.mp4",
-                      options.force);
+                      options.force, {options.overlay_scale, frames ? &*frames : nullptr});
     result.files.push_back((options.out_dir / "overlay.mp4").string());
     lap("overlay");
   }

@@ -26,6 +26,10 @@ struct RunOptions {
   std::filesystem::path out_dir;
   bool force = false;
   bool overlay = true;  // write overlay.mp4 when a video is given
+  double overlay_scale = 1.0;  // its size relative to the video, (0, 1]
+  // The frames decoded for tracking are kept for the overlay up to this many bytes (at the
+  // overlay's scale: 1.66 GB for 10 s of 720p at 60 fps); a longer video is decoded again.
+  std::size_t overlay_cache_bytes = std::size_t{2} << 30;
   void Check() const;   // exactly one of video / markers; a video needs camera and plane
 };
 

@@ -1,0 +1,44 @@
+#include "gaitkit/video/frame_cache.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "gaitkit/util/error.h"
+
+namespace gaitkit {
+
+FrameCache::FrameCache(double scale, std::size_t budget_bytes)
+    : scale_(scale), budget_bytes_(budget_bytes) {
+  Check(scale > 0 && scale <= 1, "overlay scale must be in (0, 1], got " + std::to_string(scale));
+}
+
+void FrameCache::Add(int index, const cv::Mat& bgr) {
+  if (overflowed_) return;
+  Check(index == static_cast<int>(frames_.size()), "frame cache: frames must come in order");
+  const cv::Size size = OverlayFrameSize(bgr.size(), scale_);
+  const std::size_t bytes = static_cast<std::size_t>(size.area()) * bgr.elemSize();
+  if (used_bytes_ + bytes > budget_bytes_) {
+    overflowed_ = true;
+    frames_.clear();
+    frames_.shrink_to_fit();
+    used_bytes_ = 0;
+    return;
+  }
+  used_bytes_ += bytes;
+  frames_.push_back(ResizeForOverlay(bgr, size));
+}
+
+cv::Size OverlayFrameSize(cv::Size size, double scale) {
+  auto even = [](double v) { return std::max(2, 2 * static_cast<int>(std::lround(v / 2))); };
+  return {even(size.width * scale), even(size.height * scale)};
+}
+
+cv::Mat ResizeForOverlay(const cv::Mat& bgr, cv::Size size) {
+  if (bgr.size() == size) return bgr;
+  cv::Mat out;
+  cv::resize(bgr, out, size, 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+}  // namespace gaitkit

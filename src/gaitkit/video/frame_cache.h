@@ -1,0 +1,42 @@
+#pragma once
+
+// The frames decoded for tracking, kept (at the overlay's scale) for the overlay video, so
+// `gaitkit run` decodes its video once instead of twice. Memory is bounded: once the frames
+// would need more than `budget_bytes`, the cache lets them all go and says so (`overflowed`),
+// and the overlay decodes the video again (slower, same output).
+
+#include <cstddef>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace gaitkit {
+
+class FrameCache {
+ public:
+  // `scale` in (0, 1]: the size frames are kept at (see OverlayFrameSize).
+  FrameCache(double scale, std::size_t budget_bytes);
+
+  // Frame `index` (in order, from 0) as decoded. At scale 1 the buffer is shared, not copied:
+  // the caller must not draw into it afterwards.
+  void Add(int index, const cv::Mat& bgr);
+
+  bool overflowed() const { return overflowed_; }
+  double scale() const { return scale_; }
+  const std::vector<cv::Mat>& frames() const { return frames_; }
+
+ private:
+  double scale_;
+  std::size_t budget_bytes_, used_bytes_ = 0;
+  bool overflowed_ = false;
+  std::vector<cv::Mat> frames_;
+};
+
+// The overlay's frame size for a video of `size` at `scale`: rounded to even numbers (H.264
+// 4:2:0 needs them) and at least 2×2.
+cv::Size OverlayFrameSize(cv::Size size, double scale);
+
+// `bgr` resized to `size` (area averaging, the right filter for shrinking), or `bgr` itself
+// when it is that size already.
+cv::Mat ResizeForOverlay(const cv::Mat& bgr, cv::Size size);
+
+}  // namespace gaitkit

@@ -1,0 +1,64 @@
+#include "gaitkit/video/frame_reader.h"
+
+#include <algorithm>
+
+#include "gaitkit/util/error.h"
+
+namespace gaitkit {
+
+FrameReader::FrameReader(const std::filesystem::path& video, int queue_frames)
+    : capacity_(static_cast<std::size_t>(std::max(1, queue_frames))) {
+  capture_.open(video.string());
+  Check(capture_.isOpened(), video.string() +
+                                 ": cannot be opened as a video (corrupt, or a codec FFmpeg does "
+                                 "not know?)");
+  width_ = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
+  height_ = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
+  fps_ = capture_.get(cv::CAP_PROP_FPS);
+  frame_count_ = std::max(0, static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_COUNT)));
+  // From here on only the decoding thread touches capture_.
+  thread_ = std::thread(&FrameReader::Decode, this);
+}
+
+FrameReader::~FrameReader() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void FrameReader::Decode() {
+  for (;;) {
+    cv::Mat frame;  // a new buffer each time: the consumer may keep the previous ones
+    bool ok = false;
+    try {
+      ok = capture_.read(frame) && !frame.empty();
+    } catch (const cv::Exception&) {
+      ok = false;  // a corrupt packet: the video ends here, as for a truncated file
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!ok) {
+      finished_ = true;
+      changed_.notify_all();
+      return;
+    }
+    changed_.wait(lock, [&] { return stop_ || queue_.size() < capacity_; });
+    if (stop_) return;
+    queue_.push_back(std::move(frame));
+    changed_.notify_all();
+  }
+}
+
+bool FrameReader::Read(cv::Mat* frame) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return !queue_.empty() || finished_; });
+  if (queue_.empty()) return false;
+  *frame = std::move(queue_.front());
+  queue_.pop_front();
+  changed_.notify_all();
+  return true;
+}
+
+}  // namespace gaitkit

@@ -1,0 +1,50 @@
+#pragma once
+
+// A video's frames decoded on their own thread, ahead of the loop that uses them, through a
+// bounded queue: decoding one frame overlaps tracking (or drawing) the previous one on the
+// second core. Frames come out in decode order whatever the thread timing, so results do not
+// depend on it; the queue holds at most `queue_frames` frames (2.7 MB each at 720p).
+
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <thread>
+
+namespace gaitkit {
+
+class FrameReader {
+ public:
+  // Throws Error naming `video` when it cannot be opened.
+  explicit FrameReader(const std::filesystem::path& video, int queue_frames = 6);
+  ~FrameReader();
+  FrameReader(const FrameReader&) = delete;
+  FrameReader& operator=(const FrameReader&) = delete;
+
+  // As the container states them (before any frame is read).
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double fps() const { return fps_; }
+  int frame_count() const { return frame_count_; }  // 0 when unknown
+
+  // The next frame (a fresh buffer, never reused by the reader); false at the end of the
+  // video or at the first frame that fails to decode (a truncated or corrupt file).
+  bool Read(cv::Mat* frame);
+
+ private:
+  void Decode();
+
+  cv::VideoCapture capture_;
+  int width_ = 0, height_ = 0, frame_count_ = 0;
+  double fps_ = 0;
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<cv::Mat> queue_;
+  bool finished_ = false, stop_ = false;
+  std::thread thread_;  // last: started once everything above is set
+};
+
+}  // namespace gaitkit

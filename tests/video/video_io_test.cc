@@ -1,0 +1,157 @@
+// The threaded frame reader, the ffmpeg-piped writer and the frame cache: frames come back in
+// order and close to what was written, failures are errors that name the file, and the cache
+// keeps its memory bound.
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "gaitkit/util/error.h"
+#include "gaitkit/video/frame_cache.h"
+#include "gaitkit/video/frame_reader.h"
+#include "gaitkit/video/piped_video_writer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir() {
+  std::string pattern = (fs::temp_directory_path() / "gaitkit_video_test_XXXXXX").string();
+  const char* made = mkdtemp(pattern.data());
+  EXPECT_NE(made, nullptr);
+  return made;
+}
+
+constexpr int kWidth = 320, kHeight = 240, kFrames = 40;
+
+// Frame k: a smooth background with a white bar whose left edge is at 6k px, so the order of
+// the frames read back can be checked from the pixels.
+cv::Mat Pattern(int k) {
+  cv::Mat image(kHeight, kWidth, CV_8UC3);
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x)
+      image.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(40 + x / 4),
+                                            static_cast<uchar>(60 + y / 4), 90);
+  }
+  cv::rectangle(image, cv::Rect(6 * k, 60, 12, 120), cv::Scalar(255, 255, 255), cv::FILLED);
+  return image;
+}
+
+// The left edge of the white bar in row 120.
+int BarLeft(const cv::Mat& image) {
+  for (int x = 0; x < image.cols; ++x) {
+    const cv::Vec3b p = image.at<cv::Vec3b>(120, x);
+    if (p[0] > 200 && p[1] > 200 && p[2] > 200) return x;
+  }
+  return -1;
+}
+
+TEST(VideoIo, WrittenFramesReadBackInOrderAndClose) {
+  const fs::path dir = TempDir(), file = dir / "clip.mp4";
+  {
+    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
+    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
+    writer.Close();
+  }
+  gaitkit::FrameReader reader(file, 3);  // a short queue: the decoder waits for the reader
+  EXPECT_EQ(reader.width(), kWidth);
+  EXPECT_EQ(reader.height(), kHeight);
+  EXPECT_NEAR(reader.fps(), 30.0, 1e-6);
+  cv::Mat frame;
+  int k = 0;
+  for (; reader.Read(&frame); ++k) {
+    ASSERT_LT(k, kFrames);
+    // Order: the bar is where frame k put it (x264 moves an edge by at most a pixel).
+    EXPECT_NEAR(BarLeft(frame), 6 * k, 1) << "frame " << k;
+    // Fidelity: H.264 at CRF 23 on this smooth picture stays within a few grey levels on
+    // average (a frame from elsewhere in the clip differs by ~50 over the bar's 1440 px).
+    cv::Mat diff;
+    cv::absdiff(frame, Pattern(k), diff);
+    EXPECT_LT(cv::mean(diff)[0], 3.0) << "frame " << k;
+  }
+  EXPECT_EQ(k, kFrames);
+  fs::remove_all(dir);
+}
+
+TEST(VideoIo, ReaderStopsCleanlyWhenDestroyedEarly) {
+  const fs::path dir = TempDir(), file = dir / "clip.mp4";
+  {
+    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
+    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
+    writer.Close();
+  }
+  {
+    gaitkit::FrameReader reader(file, 2);
+    cv::Mat frame;
+    ASSERT_TRUE(reader.Read(&frame));
+    EXPECT_NEAR(BarLeft(frame), 0, 1);
+  }  // the decoding thread, blocked on a full queue, must end here
+  fs::remove_all(dir);
+}
+
+TEST(VideoIo, TruncatedVideoEndsEarlyWithoutError) {
+  const fs::path dir = TempDir(), file = dir / "clip.mp4";
+  {
+    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
+    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
+    writer.Close();
+  }
+  // Cut the file: the frames after the cut are gone (ffmpeg writes the index at the end,
+  // so a cut file may not open at all: then it is an error naming the file, not a crash).
+  fs::resize_file(file, fs::file_size(file) / 2);
+  try {
+    gaitkit::FrameReader reader(file);
+    cv::Mat frame;
+    int k = 0;
+    while (reader.Read(&frame)) ++k;
+    EXPECT_LT(k, kFrames);
+  } catch (const gaitkit::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(VideoIo, ErrorsNameTheFile) {
+  const fs::path dir = TempDir();
+  const fs::path missing = dir / "no_such.mp4";
+  try {
+    gaitkit::FrameReader reader(missing);
+    FAIL() << "opened a missing file";
+  } catch (const gaitkit::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
+  }
+  // An output folder that does not exist: the encoder cannot write, and says where.
+  const fs::path unwritable = dir / "no_such_folder" / "out.mp4";
+  try {
+    gaitkit::PipedVideoWriter writer(unwritable, {kWidth, kHeight}, 30.0);
+    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
+    writer.Close();
+    FAIL() << "wrote into a missing folder";
+  } catch (const gaitkit::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(unwritable.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(gaitkit::PipedVideoWriter(dir / "odd.mp4", {321, 240}, 30.0), gaitkit::Error);
+  EXPECT_FALSE(fs::exists(unwritable));
+  fs::remove_all(dir);
+}
+
+TEST(FrameCache, KeepsFramesAtScaleWithinItsBudget) {
+  EXPECT_EQ(gaitkit::OverlayFrameSize({1280, 720}, 0.5), cv::Size(640, 360));
+  EXPECT_EQ(gaitkit::OverlayFrameSize({1281, 719}, 1.0), cv::Size(1282, 720));  // even
+  // Half scale: 160x120x3 = 57600 bytes a frame; the budget holds exactly 3.
+  gaitkit::FrameCache cache(0.5, 3 * 57600);
+  for (int k = 0; k < 3; ++k) cache.Add(k, Pattern(k));
+  EXPECT_FALSE(cache.overflowed());
+  ASSERT_EQ(cache.frames().size(), 3u);
+  EXPECT_EQ(cache.frames()[2].size(), cv::Size(160, 120));
+  EXPECT_NEAR(BarLeft(cache.frames()[2]), 6, 1);  // 12 px at full size
+  cache.Add(3, Pattern(3));
+  EXPECT_TRUE(cache.overflowed());
+  EXPECT_TRUE(cache.frames().empty());  // all let go: the overlay decodes again
+  EXPECT_THROW(gaitkit::FrameCache(0.0, 1), gaitkit::Error);
+  EXPECT_THROW(gaitkit::FrameCache(1.5, 1), gaitkit::Error);
+}
+
+}  // namespace
