@@ -2,7 +2,7 @@
 // way) on a problem shaped like the leg fit: per-frame angle (3) and hip (2) blocks, a
 // two-segment planar chain's markers under a Huber loss with a gap of unseen frames, jerk
 // and acceleration priors coupling neighbouring frames, and shared lengths (one held by a
-// subset manifold).
+// subset manifold). Hip, knee and foot markers: six measurements for a frame's five unknowns.
 
 #include "gaitkit/fit/banded_covariance.h"
 
@@ -30,6 +30,14 @@ struct KneeResidual {  // a second marker at the end of the first segment
   bool operator()(const T* q, const T* hip, const T* lengths, T* r) const {
     r[0] = (hip[0] + lengths[0] * cos(q[0]) - u) / 5e-4;
     r[1] = (hip[1] + lengths[0] * sin(q[0]) - v) / 5e-4;
+    return true;
+  }
+};
+struct HipResidual {  // a marker on the hip itself
+  double u, v;
+  template <typename T>
+  bool operator()(const T* hip, T* r) const {
+    r[0] = (hip[0] - u) / 5e-4, r[1] = (hip[1] - v) / 5e-4;
     return true;
   }
 };
@@ -74,6 +82,9 @@ TEST(BandedCovariance, EqualsCeresSparseQrOnALegShapedProblem) {
         new ceres::AutoDiffCostFunction<KneeResidual, 2, 3, 2, 3>(new KneeResidual{
             hip[k][0] + 0.05 * std::cos(a1) + noise(rng), hip[k][1] + 0.05 * std::sin(a1) + noise(rng)}),
         new ceres::HuberLoss(4.0), q[k].data(), hip[k].data(), lengths.data());
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HipResidual, 2, 2>(
+                                 new HipResidual{hip[k][0] + noise(rng), hip[k][1] + noise(rng)}),
+                             new ceres::HuberLoss(4.0), hip[k].data());
   }
   for (int k = 3; k < n; ++k) {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Jerk, 3, 3, 3, 3, 3>(new Jerk),
@@ -125,7 +136,8 @@ TEST(BandedCovariance, EqualsCeresSparseQrOnALegShapedProblem) {
   expect_close(banded.border_variance[1], cl[4], "length 1");
   EXPECT_EQ(cl[8], 0.0);  // the held length: nothing in the tangent space
   // The gap shows: its angles are far less certain than those of seen frames.
-  EXPECT_GT(banded.band_variance[5 * 56 + 1], 4 * banded.band_variance[5 * 20 + 1]);
+  // (the first angle, which the knee marker pins directly: ~100 times the variance mid-gap)
+  EXPECT_GT(banded.band_variance[5 * 56], 10 * banded.band_variance[5 * 20]);
 }
 
 struct Sum {

@@ -39,10 +39,10 @@ cv::Mat Pattern(int k) {
   return image;
 }
 
-// The left edge of the white bar in row 120.
+// The left edge of the white bar in the middle row.
 int BarLeft(const cv::Mat& image) {
   for (int x = 0; x < image.cols; ++x) {
-    const cv::Vec3b p = image.at<cv::Vec3b>(120, x);
+    const cv::Vec3b p = image.at<cv::Vec3b>(image.rows / 2, x);
     if (p[0] > 200 && p[1] > 200 && p[2] > 200) return x;
   }
   return -1;

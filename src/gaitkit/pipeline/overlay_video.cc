@@ -136,11 +136,13 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
       for (int pass = 0; pass < 2; ++pass) {  // dark outline, then white text: legible anywhere
         const cv::Scalar c = pass ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0);
         const int t = pass ? 1 : 4;
-        const cv::Point2f at1 = px({12, 28}), at2 = px({12, 56});
-        cv::putText(image, text, at1, cv::FONT_HERSHEY_SIMPLEX, 0.7 * scale, c, thick(t),
-                    cv::LINE_AA);
-        cv::putText(image, phases, at2, cv::FONT_HERSHEY_SIMPLEX, 0.6 * scale, c, thick(t),
-                    cv::LINE_AA);
+        // Text shrinks less than the drawing: below 0.6 it is no longer legible.
+        const double ts = std::max(scale, 0.6);
+        const cv::Point at1(static_cast<int>(12 * ts), static_cast<int>(28 * ts)),
+            at2(static_cast<int>(12 * ts), static_cast<int>(56 * ts));
+        const int tt = std::max(1, static_cast<int>(std::lround(t * ts)));
+        cv::putText(image, text, at1, cv::FONT_HERSHEY_SIMPLEX, 0.7 * ts, c, tt, cv::LINE_AA);
+        cv::putText(image, phases, at2, cv::FONT_HERSHEY_SIMPLEX, 0.6 * ts, c, tt, cv::LINE_AA);
       }
     }
     writer.Write(image);

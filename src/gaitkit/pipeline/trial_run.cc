@@ -46,7 +46,7 @@ void RunOptions::Check() const {
   gaitkit::Check(!out_dir.empty(), "run: -o DIR is required");
   gaitkit::Check(overlay_scale > 0 && overlay_scale <= 1,
                  "run: --overlay-scale must be in (0, 1] (0.5: half the width and height), got " +
-                     std::to_string(overlay_scale));
+                     nlohmann::json(overlay_scale).dump());
 }
 
 RunResult RunTrial(const RunOptions& options) {
