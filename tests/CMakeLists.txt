@@ -11,7 +11,7 @@ function(gaitkit_add_test name)
 endfunction()
 
 gaitkit_add_test(util_test
-  SOURCES util/yaml_reader_test.cc util/atomic_file_test.cc util/stats_test.cc
+  SOURCES util/yaml_reader_test.cc util/atomic_file_test.cc util/stats_test.cc util/progress_test.cc
   DEPS gaitkit::util)
 gaitkit_add_test(geometry_test
   SOURCES geometry/dh_chain_test.cc geometry/planar_leg_ik_test.cc geometry/workspace_test.cc
@@ -55,7 +55,7 @@ gaitkit_add_test(track_test
 target_compile_definitions(track_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
 add_dependencies(track_test gaitkit)
 gaitkit_add_test(fit_test
-  SOURCES fit/leg_fit_test.cc
+  SOURCES fit/leg_fit_test.cc fit/banded_covariance_test.cc
   DEPS gaitkit::fit gaitkit::synth)
 gaitkit_add_test(synth_test
   SOURCES synth/synthetic_gait_test.cc synth/renderer_test.cc
@@ -138,3 +138,6 @@ foreach(report_case dove_slow dove_moderate robot_walk partial foot_never_lands 
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report_screenshots ${report_case})
   set_tests_properties(report_browser_${report_case} PROPERTIES TIMEOUT 300)
 endforeach()
+gaitkit_add_test(video_test
+  SOURCES video/video_io_test.cc
+  DEPS gaitkit::video)

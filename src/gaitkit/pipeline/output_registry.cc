@@ -44,7 +44,8 @@ void WriteSummary(const TrialResults& r, StagedFolder& folder, const std::string
 void WriteOverlay(const TrialResults& r, StagedFolder& folder, const std::string& name) {
   const std::filesystem::path path = folder.StagingPath(name);
   const int frames = WriteOverlayVideo(*r.subject, *r.plane, *r.fit, GaitContacts(*r.gait),
-                                       r.markers, r.video, path, /*force=*/true);
+                                       r.markers, r.video, path, /*force=*/true,
+                                       r.overlay_options);
   CheckVideoFrames(path, frames, folder.FinalPath(name).string());
 }
 

@@ -16,6 +16,7 @@
 #include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/pipeline/trial_energy.h"
 #include "gaitkit/pipeline/trial_fit.h"
+#include "gaitkit/report/overlay_video.h"
 
 namespace gaitkit {
 
@@ -35,6 +36,7 @@ struct TrialResults {
   std::optional<TrialEnergy> energy;     // energy stage
   std::optional<nlohmann::json> summary;  // summary.json, built from the structs above
   bool overlay = false;                   // overlay.mp4 wanted (needs the video and the fit)
+  OverlayOptions overlay_options;         // its scale, and the frames kept from tracking
   bool report = false;                    // report.html and figures/ wanted (last: read the rest)
 };
 

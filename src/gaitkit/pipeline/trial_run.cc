@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "gaitkit/gait/stride_analysis.h"
@@ -11,6 +12,7 @@
 #include "gaitkit/pipeline/output_registry.h"
 #include "gaitkit/pipeline/trial_summary.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/video/frame_cache.h"
 
 namespace gaitkit {
 namespace fs = std::filesystem;
@@ -25,6 +27,9 @@ void RunOptions::Check() const {
   gaitkit::Check(camera.empty() == plane.empty(),
                  "run: --camera and --plane go together (the plane is calibrated with the camera)");
   gaitkit::Check(!out_dir.empty(), "run: -o DIR is required");
+  gaitkit::Check(overlay_scale > 0 && overlay_scale <= 1,
+                 "run: --overlay-scale must be in (0, 1] (0.5: half the width and height), got " +
+                     nlohmann::json(overlay_scale).dump());
 }
 
 RunResult RunTrial(const RunOptions& options) {
@@ -61,8 +66,15 @@ RunResult RunTrial(const RunOptions& options) {
   // Track (or import), fit, gait, energy: all in memory first, each stage once.
   std::vector<std::string> warnings;
   double tracked_fraction = 0;
+  // The overlay draws on the frames decoded here rather than decoding the video twice.
+  std::optional<FrameCache> frames;
+  if (from_video && options.overlay)
+    frames.emplace(options.overlay_scale, options.overlay_cache_bytes);
   if (from_video) {
-    results.markers = TrackVideo(subject, *results.plane, options.video, &*results.track);
+    results.markers = TrackVideo(
+        subject, *results.plane, options.video, &*results.track,
+        frames ? FrameCallback([&](int f, const cv::Mat& bgr) { frames->Add(f, bgr); })
+               : FrameCallback());
     tracked_fraction = results.track->tracked_fraction;
     warnings.insert(warnings.end(), results.track->warnings.begin(),
                     results.track->warnings.end());
@@ -107,6 +119,7 @@ RunResult RunTrial(const RunOptions& options) {
       TrialSummaryJson(results, sources, tracked_fraction, warnings));
   result.warnings = warnings;
 
+  results.overlay_options = {options.overlay_scale, frames ? &*frames : nullptr};
   const WrittenOutputs written = WriteOutputs(results, plan, options.out_dir, options.force);
   result.files = written.files;
   double write_s = 0, overlay_s = 0;
