@@ -23,6 +23,8 @@ gaitkit_add_test(dynamics_test
 gaitkit_add_test(gait_test
   SOURCES gait/contact_detection_test.cc gait/gait_parameters_test.cc gait/stride_analysis_test.cc gait/sample_truth_gait_test.cc
           gait/cycle_normalization_test.cc gait/floor_line_test.cc
+          gait/robust_gait_test.cc
+          gait/swing_profile_test.cc
   DEPS gaitkit::gait nlohmann_json::nlohmann_json)
 gaitkit_add_test(pipeline_test
   SOURCES

@@ -35,9 +35,17 @@ std::pair<std::vector<double>, std::vector<Eigen::Vector2d>> ElevatedFootPath() 
 // With the refinement, √height extrapolated to zero from the first two frames clear of the
 // stance level: on the sin² arc at 200 Hz its bias is hand-worked at 0.04 ms (√h = √c·sin(πs)
 // is slightly concave); 0.5 ms allows for it.
+// The fixed thresholds alone (no scaling to the trial: with it, the last frame's slow
+// approach at the clip's end also counts as down; swing_profile_test.cc covers the scaling).
+ContactOptions FixedThresholds() {
+  ContactOptions options;
+  options.speed_fraction_of_walk = options.height_fraction_of_excursion = 0;
+  return options;
+}
+
 TEST(ContactDetectionTest, LearnsAnElevatedFloorLine) {
   const auto [t, foot] = ElevatedFootPath();
-  const ContactEvents events = DetectContacts(t, foot, ContactOptions{});
+  const ContactEvents events = DetectContacts(t, foot, FixedThresholds());
   EXPECT_NEAR(events.floor_y_m, 0.2, 1e-9);
   ASSERT_EQ(events.liftoff_s.size(), 3u);
   ASSERT_EQ(events.touchdown_s.size(), 2u);
@@ -53,7 +61,7 @@ TEST(ContactDetectionTest, LearnsAnElevatedFloorLine) {
 // they are checked to 2-8 ms late; touchdowns within a frame (5 ms).
 TEST(ContactDetectionTest, SpeedThresholdAloneLagsAtLiftOff) {
   const auto [t, foot] = ElevatedFootPath();
-  ContactOptions options;
+  ContactOptions options = FixedThresholds();
   options.refine_events = false;
   const ContactEvents events = DetectContacts(t, foot, options);
   ASSERT_EQ(events.liftoff_s.size(), 3u);

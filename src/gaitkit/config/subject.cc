@@ -292,7 +292,9 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
   }
   if (auto g = root.Optional("gait_events")) {
     g->CheckKeys({"height_on_mm", "height_off_mm", "speed_on_mm_s", "speed_off_mm_s", "min_phase_s",
-                  "floor_percentile", "refine_events", "refine_min_height_mm"});
+                  "floor_percentile", "refine_events", "refine_min_height_mm", "same_footprint_mm",
+                  "speed_fraction_of_walk", "height_fraction_of_excursion",
+                  "floor_still_speed_mm_s", "floor_still_fraction_of_walk", "floor_min_still_s"});
     ContactOptions& c = s->contact;
     if (auto v = g->Optional("height_on_mm"))
       c.height_on_m = v->PositiveNumber("a height in mm, > 0") * kMmToM;
@@ -313,6 +315,25 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
     if (auto v = g->Optional("refine_min_height_mm")) {
       c.refine_min_height_m = v->PositiveNumber("a height in mm, > 0") * kMmToM;
     }
+    if (auto v = g->Optional("same_footprint_mm"))
+      c.same_footprint_m = v->PositiveNumber("a distance in mm, > 0") * kMmToM;
+    if (auto v = g->Optional("speed_fraction_of_walk")) {
+      c.speed_fraction_of_walk = v->Number("a fraction of the walking speed, >= 0");
+      if (c.speed_fraction_of_walk < 0) v->Fail("expected a fraction >= 0");
+    }
+    if (auto v = g->Optional("height_fraction_of_excursion")) {
+      c.height_fraction_of_excursion = v->Number("a fraction of the foot's height excursion, >= 0");
+      if (c.height_fraction_of_excursion < 0) v->Fail("expected a fraction >= 0");
+    }
+    FloorLineOptions& f = s->floor_line;
+    if (auto v = g->Optional("floor_still_speed_mm_s"))
+      f.still_speed_m_s = v->PositiveNumber("a speed in mm/s, > 0") * kMmToM;
+    if (auto v = g->Optional("floor_still_fraction_of_walk")) {
+      f.still_fraction_of_walk = v->Number("a fraction of the walking speed, >= 0");
+      if (f.still_fraction_of_walk < 0) v->Fail("expected a fraction >= 0");
+    }
+    if (auto v = g->Optional("floor_min_still_s"))
+      f.min_still_s = v->PositiveNumber("a duration in s, > 0");
     if (c.height_off_m < c.height_on_m)
       (*g)["height_off_mm"].Fail("expected >= height_on_mm (hysteresis)");
     if (c.speed_off_m_s < c.speed_on_m_s)

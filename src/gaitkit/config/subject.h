@@ -15,6 +15,7 @@
 #include "gaitkit/dynamics/leg_model.h"
 #include "gaitkit/fit/leg_fit.h"
 #include "gaitkit/gait/contact_detection.h"
+#include "gaitkit/gait/floor_line.h"
 #include "gaitkit/gait/gait_parameters.h"
 #include "gaitkit/geometry/dh_chain.h"
 #include "gaitkit/geometry/marker_set.h"
@@ -66,6 +67,7 @@ struct Subject {
   AprilTagOptions apriltag;
   LegFitOptions fit;
   ContactOptions contact;
+  FloorLineOptions floor_line;  // gait_events' floor_* keys
   SmoothingSpec smoothing;
 
   double WeightN() const { return mass_kg * gravity_m_s2; }

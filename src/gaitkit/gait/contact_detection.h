@@ -22,6 +22,16 @@ struct ContactOptions {
   double speed_on_m_s = 0.05;   // and moving slower than this (a planted foot is still)
   double speed_off_m_s = 0.10;
   double min_phase_s = 0.04;  // shorter stance or swing phases are merged away
+  // Stances whose footprints lie closer than this are one stance (phase_merge.h).
+  double same_footprint_m = 0.005;
+  // Thresholds from the trial, not the animal: each threshold above is a floor, raised to a
+  // fraction of the trial's own scale. Speeds scale with the foot's mean forward speed over
+  // the clip (the walking speed), heights with the foot's height excursion (its 95th height
+  // percentile above the floor line). The dove's defaults (0.4 m/s, 14 mm clearance) stay at
+  // the fixed values; an ostrich walking at 1.2 m/s with 0.15 m clearance gets 0.12/0.24 m/s
+  // and 15/30 mm. 0 turns the scaling off.
+  double speed_fraction_of_walk = 0.1;  // speed_on ≥ this × walking speed, speed_off ≥ 2 ×
+  double height_fraction_of_excursion = 0.1;  // height_on ≥ this × excursion, off ≥ 2 ×
   double floor_percentile = 0.1;
   // Refine each event to where the height leaves the stance's level (contact_detection.cc),
   // counting a frame as clear of that level above max(4 × its noise, this).
@@ -32,9 +42,16 @@ struct ContactOptions {
 
 struct ContactEvents {
   double floor_y_m = 0;
+  // The thresholds used on this trial (after scaling) and the repairs made.
+  double height_on_m = 0, height_off_m = 0, speed_on_m_s = 0, speed_off_m_s = 0;
+  int merged_short_phases = 0, merged_same_footprint = 0;
   std::vector<bool> contact;        // per frame
   std::vector<double> touchdown_s;  // sub-frame times
   std::vector<double> liftoff_s;
+  // How each event was timed: true where the height refinement placed it, false where the
+  // speed threshold's crossing stands (the refinement had too short a stance or its result
+  // fell outside the frames around the change).
+  std::vector<bool> touchdown_refined, liftoff_refined;
 };
 
 // `time_s` evenly spaced; `foot_m` the foot point per frame. Throws Error for fewer than 5

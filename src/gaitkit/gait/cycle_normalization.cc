@@ -1,5 +1,6 @@
 #include "gaitkit/gait/cycle_normalization.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gaitkit/gait/frame_interpolation.h"
@@ -15,12 +16,20 @@ CycleCurves NormaliseCycles(const std::vector<double>& time_s, const LegTrack& l
   CycleCurves c;
   c.leg = leg.name;
   std::vector<std::array<Eigen::Vector3d, kCycleSamples>> curves;
+  const double t0 = time_s.front();
+  const double dt = (time_s.back() - t0) / std::max<std::size_t>(1, time_s.size() - 1);
+  auto measured = [&](double t) {
+    if (leg.angles_observed.empty()) return true;
+    const long k = std::lround((t - t0) / dt);
+    return k >= 0 && k < static_cast<long>(leg.angles_observed.size()) && leg.angles_observed[k];
+  };
   for (const Stride& s : strides) {
     if (s.leg != leg_index) continue;
     std::array<Eigen::Vector3d, kCycleSamples> curve;
     for (int i = 0; i < kCycleSamples; ++i) {
       const double t = s.touchdown_s + s.duration_s * i / (kCycleSamples - 1);
-      curve[i] = InterpolateFrames(time_s, leg.q_rad, t);
+      curve[i] = measured(t) ? InterpolateFrames(time_s, leg.q_rad, t)
+                             : Eigen::Vector3d::Constant(std::nan(""));
     }
     curves.push_back(curve);
   }
@@ -31,7 +40,8 @@ CycleCurves NormaliseCycles(const std::vector<double>& time_s, const LegTrack& l
     c.sd_rad[j].assign(kCycleSamples, std::nan(""));
     for (int i = 0; i < kCycleSamples; ++i) {
       std::vector<double> v;
-      for (const auto& curve : curves) v.push_back(curve[i][j]);
+      for (const auto& curve : curves)
+        if (std::isfinite(curve[i][j])) v.push_back(curve[i][j]);
       const MeanSd m = MeanAndSd(v);
       c.mean_rad[j][i] = m.mean;
       c.sd_rad[j][i] = m.sd;

@@ -6,23 +6,17 @@
 #include <sstream>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/stats.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
 namespace {
 
-double Median(std::vector<double> v) {
-  const std::size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + m, v.end());
-  if (v.size() % 2) return v[m];
-  return 0.5 * (v[m] + *std::max_element(v.begin(), v.begin() + m));
-}
-
 struct LineFit {
   double a = 0, b = 0, rms = 0, b_sd = 0;
 };
 
-LineFit FitLine(const std::vector<Eigen::Vector2d>& p) {
+LineFit FitLine(const std::vector<Eigen::Vector2d>& p, double footprint_sd_m) {
   const int n = static_cast<int>(p.size());
   Eigen::MatrixXd A(n, 2);
   Eigen::VectorXd y(n);
@@ -35,18 +29,49 @@ LineFit FitLine(const std::vector<Eigen::Vector2d>& p) {
   LineFit f{ab[0], ab[1]};
   const Eigen::VectorXd r = y - A * ab;
   f.rms = std::sqrt(r.squaredNorm() / n);
-  if (n > 2) {
-    const double s2 = r.squaredNorm() / (n - 2);
-    f.b_sd = std::sqrt(s2 * (A.transpose() * A).inverse()(1, 1));
-  }
+  // Two footprints fit any line exactly: their residual says nothing about the tilt's error.
+  const double s2 = n > 2 ? r.squaredNorm() / (n - 2) : footprint_sd_m * footprint_sd_m;
+  f.b_sd = std::sqrt(s2 * (A.transpose() * A).inverse()(1, 1));
   return f;
+}
+
+// The lowest well-supported line (floor_line.h): indices of its inliers.
+std::vector<int> FloorInliers(const std::vector<Eigen::Vector2d>& p, double tol) {
+  const int n = static_cast<int>(p.size());
+  std::vector<int> best;
+  double best_height = 1e300;
+  auto consider = [&](double a, double b) {
+    std::vector<int> in;
+    int below = 0;
+    double height = 0;
+    for (int i = 0; i < n; ++i) {
+      const double r = p[i].y() - a - b * p[i].x();
+      if (std::abs(r) <= tol) in.push_back(i);
+      if (r < -tol) ++below;
+      height += a + b * p[i].x();
+    }
+    if (below > 0.1 * n) return;
+    if (in.size() > best.size() || (in.size() == best.size() && height < best_height))
+      best = std::move(in), best_height = height;
+  };
+  for (int i = 0; i < n; ++i) {
+    consider(p[i].y(), 0);  // level through one footprint
+    for (int j = i + 1; j < n; ++j) {
+      if (p[j].x() == p[i].x()) continue;
+      const double b = (p[j].y() - p[i].y()) / (p[j].x() - p[i].x());
+      consider(p[i].y() - b * p[i].x(), b);
+    }
+  }
+  return best;
 }
 
 }  // namespace
 
 void FloorLineOptions::Check() const {
-  gaitkit::Check(still_speed_m_s > 0 && min_still_s >= 0 && min_span_m >= 0,
-                 "floor line options: expected still_speed > 0, min_still >= 0, min_span >= 0");
+  gaitkit::Check(still_speed_m_s > 0 && still_fraction_of_walk >= 0 && min_still_s >= 0 &&
+                     min_span_m >= 0 && inlier_m > 0 && footprint_sd_m > 0,
+                 "floor line options: expected still_speed > 0, still fraction >= 0, min_still "
+                 ">= 0, min_span >= 0, inlier and footprint SD > 0");
 }
 
 double FloorLine::TiltRad() const { return std::atan(slope); }
@@ -70,10 +95,14 @@ std::vector<Eigen::Vector2d> StillFootprints(const std::vector<double>& time_s,
   if (n < 3) return out;
   const double dt = (time_s.back() - time_s.front()) / (n - 1);
   const int min_frames = std::max(2, static_cast<int>(std::ceil(options.min_still_s / dt)));
+  const double walk_m_s = std::abs(foot_m.back().x() - foot_m.front().x()) /
+                          std::max(time_s.back() - time_s.front(), 1e-9);
+  const double still_m_s =
+      std::max(options.still_speed_m_s, options.still_fraction_of_walk * walk_m_s);
   auto still = [&](int k) {
     const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
     const bool seen = observed.empty() || (observed[a] && observed[k] && observed[b]);
-    return seen && (foot_m[b] - foot_m[a]).norm() / ((b - a) * dt) < options.still_speed_m_s;
+    return seen && (foot_m[b] - foot_m[a]).norm() / ((b - a) * dt) < still_m_s;
   };
   for (int k = 0; k < n;) {
     if (!still(k)) {
@@ -116,17 +145,18 @@ FloorLine FitFloorLine(const std::vector<Eigen::Vector2d>& footprints_m,
     }
     return line;
   }
-  LineFit fit = FitLine(footprints_m);
-  // One round of outlier rejection: a foot resting on something, or a still mid-air path.
-  const double gate = 3 * std::max(fit.rms, 1e-3);
   std::vector<Eigen::Vector2d> kept;
-  for (const Eigen::Vector2d& p : footprints_m) {
-    if (std::abs(p.y() - fit.a - fit.b * p.x()) <= gate) kept.push_back(p);
+  for (int i : FloorInliers(footprints_m, options.inlier_m)) kept.push_back(footprints_m[i]);
+  double kept_min = 1e300, kept_max = -1e300;
+  for (const Eigen::Vector2d& p : kept)
+    kept_min = std::min(kept_min, p.x()), kept_max = std::max(kept_max, p.x());
+  if (kept.size() < 2 || kept_max - kept_min < options.min_span_m) kept = footprints_m;
+  const LineFit fit = FitLine(kept, options.footprint_sd_m);
+  if (kept.size() == 2) {
+    line.note = "floor tilt from 2 footprints only: its SD assumes a " +
+                std::to_string(options.footprint_sd_m * kMToMm).substr(0, 4) +
+                " mm footprint scatter";
   }
-  if (kept.size() >= 2 && kept.size() < footprints_m.size())
-    fit = FitLine(kept);
-  else
-    kept = footprints_m;
   line.height_at_origin_m = fit.a;
   line.slope = fit.b;
   line.rms_m = fit.rms;

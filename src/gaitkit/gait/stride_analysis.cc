@@ -6,6 +6,7 @@
 
 #include "gaitkit/gait/frame_interpolation.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/stats.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
@@ -20,13 +21,6 @@ struct Phase {
   bool footprint_valid = false;
   Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();
 };
-
-double Median(std::vector<double> v) {
-  const std::size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + m, v.end());
-  if (v.size() % 2) return v[m];
-  return 0.5 * (v[m] + *std::max_element(v.begin(), v.begin() + m));
-}
 
 class Clip {
  public:
@@ -123,6 +117,8 @@ GaitSummary Summarise(const std::vector<Stride>& strides) {
     const double t = s.stride_duration_s.mean;
     s.stride_frequency_hz.mean = 1 / t;
     s.stride_frequency_hz.sd = s.stride_duration_s.sd / (t * t);  // delta method
+    s.stride_frequency_hz.se = s.stride_duration_s.se / (t * t);
+    s.stride_frequency_hz.ci95 = s.stride_duration_s.ci95 / (t * t);
   }
   return s;
 }
@@ -134,30 +130,10 @@ std::string Mm(double m) {
   return o.str();
 }
 
-}  // namespace
 
-void GaitOptions::Check() const {
-  contact.Check();
-  floor.Check();
-  gaitkit::Check(event_margin_frames >= 1, "gait options: event_margin_frames must be >= 1");
-}
+// Named steps of AnalyseGait (below), in the order it runs them.
 
-MeanSd MeanAndSd(const std::vector<double>& values) {
-  MeanSd m;
-  m.n = static_cast<int>(values.size());
-  if (m.n == 0) return m;
-  double sum = 0;
-  for (double v : values) sum += v;
-  m.mean = sum / m.n;
-  if (m.n < 2) return m;
-  double sq = 0;
-  for (double v : values) sq += (v - m.mean) * (v - m.mean);
-  m.sd = std::sqrt(sq / (m.n - 1));
-  return m;
-}
-
-GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
-  options.Check();
+void CheckGaitInput(const GaitInput& input) {
   const int n = static_cast<int>(input.time_s.size());
   Check(n >= 5, "gait: " + std::to_string(n) + " frames; the gait analysis needs at least 5");
   Check(!input.legs.empty(), "gait: no legs");
@@ -174,40 +150,101 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
             "gait: leg '" + leg.name + "' has a NaN position at frame " + std::to_string(k));
     }
   }
-  const Clip clip(input.time_s);
-  GaitAnalysis out;
-  out.summary.direction = input.right_to_left ? "left" : "right";
+}
 
-  // The floor line from every foot's still runs, then everything in the levelled frame.
+double ObservedFraction(const LegTrack& leg) {
+  if (leg.observed.empty()) return 1;
+  int seen = 0;
+  for (bool b : leg.observed) seen += b;
+  return static_cast<double>(seen) / leg.observed.size();
+}
+
+// The floor line from every measured foot's still runs; the hip path in the levelled frame.
+void LevelFloor(const GaitInput& input, const GaitOptions& options, GaitAnalysis* out) {
+  const int n = static_cast<int>(input.time_s.size());
   if (options.level_floor) {
     std::vector<Eigen::Vector2d> footprints;
     for (const LegTrack& leg : input.legs) {
+      if (ObservedFraction(leg) < options.min_observed_fraction) continue;
       for (const Eigen::Vector2d& p :
            StillFootprints(input.time_s, leg.foot_m, leg.observed, options.floor))
         footprints.push_back(p);
     }
-    out.floor = FitFloorLine(footprints, options.floor);
-    if (!out.floor.determined) out.warnings.push_back(out.floor.note);
+    out->floor = FitFloorLine(footprints, options.floor);
+    if (!out->floor.determined || out->floor.footprints == 2) out->warnings.push_back(out->floor.note);
   } else {
-    out.floor.note = "floor levelling off: the sagittal X axis is taken as the floor";
+    out->floor.note = "floor levelling off: the sagittal X axis is taken as the floor";
   }
-  out.hip_m.assign(n, Eigen::Vector2d::Zero());
+  out->hip_m.assign(n, Eigen::Vector2d::Zero());
   for (const LegTrack& leg : input.legs) {
     for (int k = 0; k < n; ++k)
-      out.hip_m[k] += out.floor.Level(leg.hip_m[k]) / static_cast<double>(input.legs.size());
+      out->hip_m[k] += out->floor.Level(leg.hip_m[k]) / static_cast<double>(input.legs.size());
   }
+}
 
+// Contacts of each leg on its levelled foot path; a foot seen too rarely gets none.
+std::vector<std::vector<Phase>> DetectLegContacts(const GaitInput& input, const GaitOptions& options,
+                                                  const Clip& clip, GaitAnalysis* out) {
   std::vector<std::vector<Phase>> phases;
+  const int margin = options.event_margin_frames;
   for (const LegTrack& leg : input.legs) {
     LegGait g;
     g.name = leg.name;
-    for (const Eigen::Vector2d& p : leg.foot_m) g.foot_m.push_back(out.floor.Level(p));
-    g.contacts = DetectContacts(input.time_s, g.foot_m, options.contact);
+    for (const Eigen::Vector2d& p : leg.foot_m) g.foot_m.push_back(out->floor.Level(p));
+    g.foot_measured = ObservedFraction(leg) >= options.min_observed_fraction;
+    if (g.foot_measured) {
+      g.contacts = DetectContacts(input.time_s, g.foot_m, options.contact);
+    } else {
+      // No events from a guessed foot: the whole clip is one swing-less, stance-less phase.
+      g.contacts.contact.assign(input.time_s.size(), false);
+    }
+    for (double t : g.contacts.touchdown_s)
+      g.touchdown_observed.push_back(clip.Observed(leg.observed, t, margin));
+    for (double t : g.contacts.liftoff_s)
+      g.liftoff_observed.push_back(clip.Observed(leg.observed, t, margin));
     phases.push_back(Phases(input.time_s, g.contacts, g.foot_m, leg.observed));
-    out.legs.push_back(std::move(g));
+    out->legs.push_back(std::move(g));
   }
+  return phases;
+}
 
-  // Whole strides.
+// Double support: this foot's stance shared with any other foot's, when every other foot was
+// seen at the stride's start and at each of its events inside the stride.
+double DoubleSupportFraction(const GaitInput& input, const std::vector<std::vector<Phase>>& phases,
+                             const Clip& clip, int margin, const Stride& s) {
+  if (input.legs.size() < 2) return kNaN;
+  std::vector<std::pair<double, double>> others;
+  for (std::size_t m = 0; m < input.legs.size(); ++m) {
+    if (static_cast<int>(m) == s.leg) continue;
+    const std::vector<bool>& seen_m = input.legs[m].observed;
+    if (!clip.Observed(seen_m, s.touchdown_s, margin)) return kNaN;
+    for (const Phase& p : phases[m]) {
+      if (p.t_end <= s.touchdown_s || p.t_begin >= s.next_touchdown_s) continue;
+      if (p.begins_with_event && p.t_begin > s.touchdown_s &&
+          !clip.Observed(seen_m, p.t_begin, margin))
+        return kNaN;
+      if (p.stance) {
+        const double lo = std::max(p.t_begin, s.touchdown_s);
+        const double hi = std::min(p.t_end, s.liftoff_s);
+        if (hi > lo) others.emplace_back(lo, hi);
+      }
+    }
+  }
+  std::sort(others.begin(), others.end());
+  double both = 0, reach = -1e300;
+  for (const auto& [lo, hi] : others) {
+    const double from = std::max(lo, reach);
+    if (hi > from) both += hi - from;
+    reach = std::max(reach, hi);
+  }
+  return both / s.duration_s;
+}
+
+// Whole strides of every leg: touchdown, lift-off and next touchdown all inside the clip and
+// seen, both footprints seen. Returns the partial or unobserved ones dropped, per leg.
+std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options,
+                              const std::vector<std::vector<Phase>>& phases, const Clip& clip,
+                              GaitAnalysis* out) {
   const int margin = options.event_margin_frames;
   std::vector<int> dropped(input.legs.size(), 0);
   for (std::size_t l = 0; l < input.legs.size(); ++l) {
@@ -240,46 +277,19 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
       s.stance_s = s.liftoff_s - s.touchdown_s;
       s.swing_s = s.next_touchdown_s - s.liftoff_s;
       s.duty_factor = s.stance_s / s.duration_s;
-      s.velocity_m_s = (InterpolateFrames(input.time_s, out.hip_m, s.next_touchdown_s).x() -
-                        InterpolateFrames(input.time_s, out.hip_m, s.touchdown_s).x()) /
+      s.velocity_m_s = (InterpolateFrames(input.time_s, out->hip_m, s.next_touchdown_s).x() -
+                        InterpolateFrames(input.time_s, out->hip_m, s.touchdown_s).x()) /
                        s.duration_s;
-      // Double support: this foot's stance shared with any other foot's, when every other
-      // foot was seen at the stride's start and at each of its events inside the stride.
-      if (input.legs.size() > 1) {
-        std::vector<std::pair<double, double>> others;
-        bool known = true;
-        for (std::size_t m = 0; m < input.legs.size() && known; ++m) {
-          if (m == l) continue;
-          const std::vector<bool>& seen_m = input.legs[m].observed;
-          known = clip.Observed(seen_m, s.touchdown_s, margin);
-          for (const Phase& p : phases[m]) {
-            if (p.t_end <= s.touchdown_s || p.t_begin >= s.next_touchdown_s) continue;
-            if (p.begins_with_event && p.t_begin > s.touchdown_s)
-              known = known && clip.Observed(seen_m, p.t_begin, margin);
-            if (p.stance) {
-              const double lo = std::max(p.t_begin, s.touchdown_s);
-              const double hi = std::min(p.t_end, s.liftoff_s);
-              if (hi > lo) others.emplace_back(lo, hi);
-            }
-          }
-        }
-        if (known) {
-          std::sort(others.begin(), others.end());
-          double both = 0, reach = -1e300;
-          for (const auto& [lo, hi] : others) {
-            const double from = std::max(lo, reach);
-            if (hi > from) both += hi - from;
-            reach = std::max(reach, hi);
-          }
-          s.double_support_fraction = both / s.duration_s;
-        }
-      }
-      out.strides.push_back(s);
+      s.double_support_fraction = DoubleSupportFraction(input, phases, clip, margin, s);
+      out->strides.push_back(s);
     }
   }
-  for (int d : dropped) out.dropped_strides += d;
+  return dropped;
+}
 
-  // Steps: consecutive touchdowns (any leg) of different legs, both seen.
+// Steps: consecutive touchdowns (any leg) of different legs, both seen.
+void Steps(const GaitInput& input, const GaitOptions& options,
+           const std::vector<std::vector<Phase>>& phases, const Clip& clip, GaitAnalysis* out) {
   struct Touchdown {
     int leg;
     double t;
@@ -290,10 +300,10 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   for (std::size_t l = 0; l < input.legs.size(); ++l) {
     for (const Phase& p : phases[l]) {
       if (!p.stance || !p.begins_with_event) continue;
-      touchdowns.push_back(
-          {static_cast<int>(l), p.t_begin,
-           p.footprint_valid && clip.Observed(input.legs[l].observed, p.t_begin, margin),
-           p.footprint_m.x()});
+      touchdowns.push_back({static_cast<int>(l), p.t_begin,
+                            p.footprint_valid && clip.Observed(input.legs[l].observed, p.t_begin,
+                                                               options.event_margin_frames),
+                            p.footprint_m.x()});
     }
   }
   std::sort(touchdowns.begin(), touchdowns.end(),
@@ -301,59 +311,89 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   for (std::size_t i = 1; i < touchdowns.size(); ++i) {
     const Touchdown &a = touchdowns[i - 1], &b = touchdowns[i];
     if (a.leg == b.leg || !a.usable || !b.usable) continue;
-    out.steps.push_back({a.leg, b.leg, a.t, b.t, b.x - a.x, b.t - a.t});
+    out->steps.push_back({a.leg, b.leg, a.t, b.t, b.x - a.x, b.t - a.t});
   }
+}
 
-  // Trial and leg summaries.
-  out.summary = Summarise(out.strides);
-  out.summary.direction = input.right_to_left ? "left" : "right";
+void SummariseTrial(const GaitInput& input, GaitAnalysis* out) {
+  out->summary = Summarise(out->strides);
+  out->summary.direction = input.right_to_left ? "left" : "right";
   std::vector<double> step_length, step_duration;
-  for (const Step& s : out.steps)
+  for (const Step& s : out->steps)
     step_length.push_back(s.length_m), step_duration.push_back(s.duration_s);
-  out.summary.step_length_m = MeanAndSd(step_length);
-  out.summary.step_duration_s = MeanAndSd(step_duration);
-  if (out.strides.empty()) {
+  out->summary.step_length_m = MeanAndSd(step_length);
+  out->summary.step_duration_s = MeanAndSd(step_duration);
+  if (out->strides.empty()) {
     // No whole stride: the hip's mean forward velocity over the clip stands in.
-    out.summary.velocity_over_whole_strides = false;
-    out.summary.velocity_m_s.mean = (out.hip_m.back().x() - out.hip_m.front().x()) /
-                                    (input.time_s.back() - input.time_s.front());
-    out.summary.velocity_m_s.n = 0;
+    out->summary.velocity_over_whole_strides = false;
+    out->summary.velocity_m_s.mean = (out->hip_m.back().x() - out->hip_m.front().x()) /
+                                     (input.time_s.back() - input.time_s.front());
+    out->summary.velocity_m_s.n = 0;
   }
+}
 
+// The foot's low point over observed frames (2nd percentile of the levelled height).
+double ObservedLowPoint(const LegTrack& leg, const LegGait& g) {
+  std::vector<double> y;
+  for (std::size_t k = 0; k < g.foot_m.size(); ++k)
+    if (leg.observed.empty() || leg.observed[k]) y.push_back(g.foot_m[k].y());
+  if (y.empty()) return kNaN;
+  std::sort(y.begin(), y.end());
+  return y[static_cast<std::size_t>(0.02 * (y.size() - 1))];
+}
+
+// Each leg's summary and a status saying what was measured and what was not.
+void SummariseLegs(const GaitInput& input, const GaitOptions& options,
+                   const std::vector<int>& dropped, const Clip& clip, GaitAnalysis* out) {
+  const int n = clip.n();
   for (std::size_t l = 0; l < input.legs.size(); ++l) {
-    LegGait& g = out.legs[l];
+    LegGait& g = out->legs[l];
     std::vector<Stride> own;
-    for (const Stride& s : out.strides) {
+    for (const Stride& s : out->strides) {
       if (s.leg == static_cast<int>(l)) own.push_back(s);
     }
+    int kept_out = 0;
+    for (const Stride& s : out->kept_out) kept_out += s.leg == static_cast<int>(l);
     g.summary = Summarise(own);
     int stance_frames = 0;
     for (bool c : g.contacts.contact) stance_frames += c;
     std::ostringstream status;
     status << "leg '" << g.name << "': ";
-    if (stance_frames == 0) {
-      double lowest = 1e300, slowest = 1e300;
+    const double low = ObservedLowPoint(input.legs[l], g);
+    if (!g.foot_measured) {
+      status << "the foot was seen in only " << std::lround(100 * ObservedFraction(input.legs[l]))
+             << " % of the frames (under " << std::lround(100 * options.min_observed_fraction)
+             << " %; no foot marker, or a foot the fit extrapolated): no events are taken from "
+             << "it. Measured: its joint angles where its markers were seen. Not measured: its "
+             << "strides, stance, swing, duty factor, the steps onto it and the double support.";
+      out->warnings.push_back(status.str());
+    } else if (stance_frames == 0) {
+      double slowest = 1e300;
       for (int k = 0; k < n; ++k) {
-        lowest = std::min(lowest, g.foot_m[k].y());  // the levelled floor is y = 0
         const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
         slowest = std::min(slowest, (g.foot_m[b] - g.foot_m[a]).norm() / ((b - a) * clip.dt()));
       }
       status << "the foot never touched down in the " << n << " frames (it never stayed below "
-             << Mm(options.contact.height_on_m) << " mm above its floor line while slower than "
-             << Mm(options.contact.speed_on_m_s) << " mm/s; its slowest was " << Mm(slowest)
+             << Mm(g.contacts.height_on_m) << " mm above its floor line while slower than "
+             << Mm(g.contacts.speed_on_m_s) << " mm/s; its slowest was " << Mm(slowest)
              << " mm/s";
-      if (out.floor.determined) status << ", its lowest " << Mm(lowest) << " mm above the floor";
-      status << "). Measured: its joint angles and hip path. Not measured: its strides, "
+      if (out->floor.determined && std::isfinite(low))
+        status << ", its observed low point " << Mm(low) << " mm above the floor";
+      status << ")";
+      if (std::isfinite(low) && low < -options.floor_below_tolerance_m)
+        status << ": the floor line is suspect, not the foot (the foot goes below it)";
+      status << ". Measured: its joint angles and hip path. Not measured: its strides, "
              << "stance, swing, duty factor, the steps onto it and the double support.";
-      out.warnings.push_back(status.str());
+      out->warnings.push_back(status.str());
     } else if (stance_frames == n) {
       status << "the foot never lifted off in the " << n << " frames (a standing foot). "
              << "Measured: its footprint and joint angles. Not measured: its strides, stance, "
              << "swing and duty factor.";
-      out.warnings.push_back(status.str());
+      out->warnings.push_back(status.str());
     } else {
       status << g.contacts.touchdown_s.size() << " touchdown(s), " << g.contacts.liftoff_s.size()
              << " lift-off(s), " << own.size() << " whole stride(s)";
+      if (kept_out) status << "; " << kept_out << " kept out of the means (strides.csv's status)";
       if (dropped[l]) {
         status << "; " << dropped[l] << " partial or unobserved stride(s) dropped (cut by the "
                << "clip's ends, or an event where the foot was not seen)";
@@ -361,20 +401,89 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
     }
     g.status = status.str();
   }
-  if (out.strides.empty()) {
-    out.warnings.push_back(
+}
+
+// A foot cannot stand below the floor: an observed foot far under the floor line means the
+// line is wrong (mid-air footprints, a bridged path), and every event of that foot with it.
+void CheckFloorAgainstFeet(const GaitInput& input, const GaitOptions& options,
+                           GaitAnalysis* out) {
+  if (!options.level_floor) return;
+  for (std::size_t l = 0; l < input.legs.size(); ++l) {
+    if (!out->legs[l].foot_measured) continue;
+    const double low = ObservedLowPoint(input.legs[l], out->legs[l]);
+    if (!(low < -options.floor_below_tolerance_m)) continue;
+    out->warnings.push_back("floor line suspect: the observed foot of leg '" + input.legs[l].name +
+                            "' goes " + Mm(-low) + " mm below it (tolerance " +
+                            Mm(options.floor_below_tolerance_m) +
+                            " mm); its contacts and strides may be wrong");
+  }
+}
+
+void StrideCountWarnings(GaitAnalysis* out) {
+  if (out->strides.empty()) {
+    out->warnings.push_back(
         "no whole stride in the clip (a stride needs a touchdown, a lift-off and the next "
         "touchdown of the same foot, all seen): stride length, frequency, stance, swing, duty "
         "factor and double support were not measured; the velocity is the hip's mean over the "
         "clip" +
-        std::string(out.steps.empty() ? ""
-                                      : "; step lengths come from " +
-                                            std::to_string(out.steps.size()) + " step(s)"));
-  } else if (out.strides.size() < 2) {
-    out.warnings.push_back(
+        std::string(out->steps.empty() ? ""
+                                       : "; step lengths come from " +
+                                             std::to_string(out->steps.size()) + " step(s)"));
+  } else if (out->strides.size() < 2) {
+    out->warnings.push_back(
         "only 1 whole stride in the clip: the gait values come from that "
         "stride alone and have no SD");
   }
+}
+
+}  // namespace
+
+void GaitOptions::Check() const {
+  contact.Check();
+  floor.Check();
+  plausibility.Check();
+  gaitkit::Check(event_margin_frames >= 1, "gait options: event_margin_frames must be >= 1");
+  gaitkit::Check(min_observed_fraction >= 0 && min_observed_fraction <= 1 &&
+                     floor_below_tolerance_m > 0,
+                 "gait options: expected min_observed_fraction in [0, 1] and a floor tolerance > 0");
+}
+
+MeanSd MeanAndSd(const std::vector<double>& values) {
+  MeanSd m;
+  m.n = static_cast<int>(values.size());
+  if (m.n == 0) return m;
+  double sum = 0;
+  for (double v : values) sum += v;
+  m.mean = sum / m.n;
+  if (m.n < 2) return m;
+  double sq = 0;
+  for (double v : values) sq += (v - m.mean) * (v - m.mean);
+  m.sd = std::sqrt(sq / (m.n - 1));
+  m.se = StandardError(values);
+  m.ci95 = Ci95HalfWidth(values);
+  return m;
+}
+
+GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
+  options.Check();
+  CheckGaitInput(input);
+  const Clip clip(input.time_s);
+  GaitAnalysis out;
+  out.summary.direction = input.right_to_left ? "left" : "right";
+  LevelFloor(input, options, &out);
+  const std::vector<std::vector<Phase>> phases = DetectLegContacts(input, options, clip, &out);
+  const std::vector<int> dropped = WholeStrides(input, options, phases, clip, &out);
+  for (int d : dropped) out.dropped_strides += d;
+  std::vector<std::string> names;
+  for (const LegTrack& leg : input.legs) names.push_back(leg.name);
+  CheckStrides(names, options.contact.min_phase_s, options.plausibility, &out.strides,
+               &out.kept_out, &out.warnings);
+  Steps(input, options, phases, clip, &out);
+  CheckSteps(names, &out.steps, &out.warnings);
+  SummariseTrial(input, &out);
+  SummariseLegs(input, options, dropped, clip, &out);
+  CheckFloorAgainstFeet(input, options, &out);
+  StrideCountWarnings(&out);
   return out;
 }
 

@@ -25,9 +25,11 @@
 // Only whole strides count: one that starts before the clip (no touchdown seen) or has not
 // ended by its last frame is dropped, and so is one with an event or footprint where the foot
 // was not observed (the fit's prior bridges the gap there, so the path is a guess). Trial
-// values are means with the SD over all whole strides of all legs (sample SD, n − 1); the
-// stride frequency is 1 ÷ the mean stride duration, its SD from the durations' by the delta
-// method.
+// values are means with the SD over all whole strides of all legs (sample SD, n − 1), the
+// standard error and the 95 % interval of the mean; the stride frequency is 1 ÷ the mean
+// stride duration, its SD (and SE, interval) from the durations' by the delta method. Whole
+// strides that cannot be right, or lie far from the trial's centre, are kept out of the
+// means with a reason (stride_plausibility.h); a foot seen in too few frames gets no events.
 
 #include <Eigen/Core>
 #include <limits>
@@ -36,6 +38,7 @@
 
 #include "gaitkit/gait/contact_detection.h"
 #include "gaitkit/gait/floor_line.h"
+#include "gaitkit/gait/stride_plausibility.h"
 
 namespace gaitkit {
 
@@ -44,6 +47,9 @@ struct LegTrack {
   std::vector<Eigen::Vector2d> foot_m, hip_m;  // sagittal frame, per frame
   std::vector<Eigen::Vector3d> q_rad;          // θ2, θ3, θ4 per frame (may be empty)
   std::vector<bool> observed;                  // the foot seen in this frame; empty: always
+  // The angles measured (not bridged by the fit's prior) in this frame; empty: always. The
+  // cycle curves use these frames only.
+  std::vector<bool> angles_observed;
 };
 
 struct GaitInput {
@@ -59,6 +65,13 @@ struct GaitOptions {
   // An event counts as observed when the foot was seen in the two frames around it and in
   // event_margin_frames − 1 more on either side.
   int event_margin_frames = 1;
+  PlausibilityOptions plausibility;
+  // A foot observed in fewer frames than this share of the clip is not a measured foot (a
+  // leg without a foot marker, a foot extrapolated by the fit): it gets no events at all.
+  double min_observed_fraction = 0.2;
+  // The floor line is suspect when an observed foot's low point (its 2nd height percentile
+  // over observed frames) lies more than this below it: a foot cannot stand under the floor.
+  double floor_below_tolerance_m = 0.01;
   void Check() const;
 };
 
@@ -73,6 +86,7 @@ struct Stride {
   double stance_s = 0, swing_s = 0, duty_factor = 0;
   double double_support_fraction = kNaN;  // NaN: another leg was not observed throughout
   double velocity_m_s = 0;
+  std::string status = "ok";  // "ok", or why it is kept out of the means (stride_plausibility.h)
 };
 
 struct Step {
@@ -83,6 +97,7 @@ struct Step {
 
 struct MeanSd {
   double mean = kNaN, sd = kNaN;  // sd NaN for fewer than 2 values
+  double se = kNaN, ci95 = kNaN;  // standard error and 95 % interval half-width (Student's t)
   int n = 0;
 };
 MeanSd MeanAndSd(const std::vector<double>& values);
@@ -102,17 +117,21 @@ struct LegGait {
   std::vector<Eigen::Vector2d> foot_m;  // levelled frame
   GaitSummary summary;                  // this leg's strides only (direction and steps not filled)
   std::string status;                   // what was measured for this leg and what was not
+  bool foot_measured = true;  // false: too few observed frames; no events (contacts cleared)
+  // Per event of `contacts`: the foot was seen around it (only these count anywhere).
+  std::vector<bool> touchdown_observed, liftoff_observed;
 };
 
 struct GaitAnalysis {
   FloorLine floor;
   std::vector<LegGait> legs;
   std::vector<Eigen::Vector2d> hip_m;  // levelled, mean of the legs' hips
-  std::vector<Stride> strides;         // whole strides, by leg then time
+  std::vector<Stride> strides;         // whole strides used in the means, by leg then time
+  std::vector<Stride> kept_out;        // whole strides refused or outliers, with their status
   std::vector<Step> steps;             // in time order
   GaitSummary summary;
   std::vector<std::string> warnings;  // fewer than 2 strides, a foot that never lands, ...
-  int dropped_strides = 0;            // partial or unobserved
+  int dropped_strides = 0;            // partial or unobserved (kept_out not counted)
 };
 
 // Throws Error for a leg without a position per frame or fewer than 5 frames. Never throws

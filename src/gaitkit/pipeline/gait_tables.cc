@@ -1,5 +1,6 @@
 #include "gaitkit/pipeline/gait_tables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -24,6 +25,8 @@ void Put(nlohmann::json& j, const std::string& name, const std::string& unit, co
   const std::string suffix = unit.empty() ? "" : "_" + unit;
   j[name + suffix] = NumberOrNull(m.mean * scale);
   j[name + "_sd" + suffix] = NumberOrNull(m.sd * scale);
+  j[name + "_se" + suffix] = NumberOrNull(m.se * scale);
+  j[name + "_ci95" + suffix] = NumberOrNull(m.ci95 * scale);
 }
 
 nlohmann::json SummaryJson(const GaitSummary& s) {
@@ -73,6 +76,10 @@ GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
     t.foot_m = leg.foot_m;
     t.hip_m = leg.hip_m;
     t.q_rad = leg.q;
+    if (leg.bridged.size() == static_cast<std::size_t>(n)) {
+      t.angles_observed.resize(n);
+      for (int k = 0; k < n; ++k) t.angles_observed[k] = !leg.bridged[k];
+    }
     if (rows) {
       std::string distal;
       int distal_frame = -1;
@@ -94,6 +101,7 @@ GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRo
                               TrialFit* fit, GaitInput* input) {
   GaitOptions options;
   options.contact = subject.contact;
+  options.floor = subject.floor_line;
   GaitInput built = GaitInputFromFit(subject, *fit, &rows);
   GaitAnalysis gait = AnalyseGait(built, options);
   if (input) *input = std::move(built);
@@ -103,13 +111,18 @@ GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRo
 
 std::string StridesCsv(const GaitAnalysis& a) {
   std::string out = std::string(kStridesCsvHeader) + "\n";
-  for (const Stride& s : a.strides) {
+  std::vector<Stride> all = a.strides;
+  all.insert(all.end(), a.kept_out.begin(), a.kept_out.end());
+  std::stable_sort(all.begin(), all.end(), [](const Stride& x, const Stride& y) {
+    return x.leg != y.leg ? x.leg < y.leg : x.index < y.index;
+  });
+  for (const Stride& s : all) {
     out += a.legs[s.leg].name + "," + std::to_string(s.index) + "," + Num(s.touchdown_s, 5) + "," +
            Num(s.liftoff_s, 5) + "," + Num(s.next_touchdown_s, 5) + "," +
            Num(s.length_m * kMToMm, 3) + "," + Num(s.duration_s, 5) + "," + Num(s.frequency_hz, 4) +
            "," + Num(s.stance_s, 5) + "," + Num(s.swing_s, 5) + "," + Num(s.duty_factor, 4) + "," +
            Num(s.double_support_fraction, 4) + "," + Num(s.velocity_m_s * kMToMm, 2) + "," +
-           Num(s.footprint_x_m * kMToMm, 3) + "," + Num(s.next_footprint_x_m * kMToMm, 3) + "\n";
+           Num(s.footprint_x_m * kMToMm, 3) + "," + Num(s.next_footprint_x_m * kMToMm, 3) + "," + s.status + "\n";
   }
   return out;
 }
@@ -135,8 +148,9 @@ nlohmann::json GaitSummaryJson(const GaitAnalysis& a, const Table1Row& t) {
   gait["direction"] = a.summary.direction;
   gait["velocity_over_whole_strides"] = a.summary.velocity_over_whole_strides;
   gait["dropped_strides"] = a.dropped_strides;
+  gait["kept_out_strides"] = a.kept_out.size();
   gait["floor"] = {{"tilt_deg", a.floor.TiltRad() * kRadToDeg},
-                   {"tilt_sd_deg", a.floor.tilt_sd_rad * kRadToDeg},
+                   {"tilt_sd_deg", NumberOrNull(a.floor.tilt_sd_rad * kRadToDeg)},
                    {"determined", a.floor.determined},
                    {"footprints", a.floor.footprints},
                    {"dropped_footprints", a.floor.dropped},

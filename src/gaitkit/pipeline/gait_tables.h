@@ -21,7 +21,7 @@ namespace gaitkit {
 inline constexpr const char* kStridesCsvHeader =
     "leg,stride,touchdown_s,liftoff_s,next_touchdown_s,stride_length_mm,stride_duration_s,"
     "stride_frequency_hz,stance_s,swing_s,duty_factor,double_support_fraction,velocity_mm_s,"
-    "footprint_x_mm,next_footprint_x_mm";
+    "footprint_x_mm,next_footprint_x_mm,status";
 inline constexpr const char* kCyclesCsvHeader =
     "cycle_percent,leg,hip_deg_mean,hip_deg_sd,knee_deg_mean,knee_deg_sd,ankle_deg_mean,"
     "ankle_deg_sd,strides";

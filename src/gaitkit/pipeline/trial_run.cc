@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "gaitkit/gait/cycle_normalization.h"
+#include "gaitkit/gait/event_table.h"
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/pipeline/gait_tables.h"
 #include "gaitkit/pipeline/marker_source.h"
@@ -29,6 +30,9 @@ namespace {
 // 72-88 % of marker-frames, so only under 60 % says the tracking itself is failing.
 constexpr double kLowTrackedFraction = 0.6;
 constexpr double kHighFitRmsFactor = 3.0;  // fit RMS over 3 × the markers' sigma
+// A leg whose pose the fit's prior bridged (a marker missing) in more than this share of the
+// frames: its angles there are guesses, and its summary ranges exclude them.
+constexpr double kHighBridgedFraction = 0.2;
 
 }  // namespace
 
@@ -48,8 +52,8 @@ RunResult RunTrial(const RunOptions& options) {
   options.Check();
   const bool from_video = !options.video.empty();
   std::vector<fs::path> outputs;
-  for (const char* name : {"markers.csv", "joints.csv", "fit.json", "strides.csv", "cycles.csv",
-                           "energy.csv", "summary.json"}) {
+  for (const char* name : {"markers.csv", "joints.csv", "fit.json", "strides.csv", "events.csv",
+                           "steps.csv", "cycles.csv", "energy.csv", "summary.json"}) {
     outputs.push_back(options.out_dir / name);
   }
   if (from_video) outputs.push_back(options.out_dir / "track.json");
@@ -151,14 +155,39 @@ RunResult RunTrial(const RunOptions& options) {
   const nlohmann::json gait_json =
       GaitSummaryJson(gait, MakeTable1Row(gait.summary, subject.mass_kg));
   s["gait"] = gait_json["gait"];
+  // Angle ranges over observed frames only: a bridged frame holds the prior's guess (pinned
+  // at a joint limit, on dove_slow's far leg), not a measured angle.
+  nlohmann::json bridged_share;
   for (std::size_t l = 0; l < fit.legs.size(); ++l) {
+    const LegFitResult& leg = fit.legs[l];
     double kmin = 1e9, kmax = -1e9, amin = 1e9, amax = -1e9;
-    for (const Eigen::Vector3d& q : fit.legs[l].q) {
+    int bridged = 0;
+    for (std::size_t k = 0; k < leg.q.size(); ++k) {
+      if (k < leg.bridged.size() && leg.bridged[k]) {
+        ++bridged;
+        continue;
+      }
+      const Eigen::Vector3d& q = leg.q[k];
       kmin = std::min(kmin, q[1] * kRadToDeg), kmax = std::max(kmax, q[1] * kRadToDeg);
       amin = std::min(amin, q[2] * kRadToDeg), amax = std::max(amax, q[2] * kRadToDeg);
     }
-    s["angles_deg"][fit.legs[l].leg] = {{"knee", {{"min", kmin}, {"max", kmax}}},
-                                        {"ankle", {{"min", amin}, {"max", amax}}}};
+    const bool any = kmin <= kmax;
+    auto range = [&](double lo, double hi) {
+      return nlohmann::json{{"min", any ? nlohmann::json(lo) : nlohmann::json(nullptr)},
+                            {"max", any ? nlohmann::json(hi) : nlohmann::json(nullptr)}};
+    };
+    s["angles_deg"][leg.leg] = {{"knee", range(kmin, kmax)}, {"ankle", range(amin, amax)}};
+    const double share = leg.q.empty() ? 0.0 : static_cast<double>(bridged) / leg.q.size();
+    bridged_share[leg.leg] = share;
+    if (share > kHighBridgedFraction) {
+      char w[240];
+      std::snprintf(w, sizeof w,
+                    "leg '%s' bridged in %.1f %% of its frames (over %.0f %%): the fit's prior, "
+                    "not a marker, gives its angles there; its ranges and cycles use the "
+                    "observed frames only",
+                    leg.leg.c_str(), 100 * share, 100 * kHighBridgedFraction);
+      warnings.push_back(w);
+    }
   }
   s["energy"] = EnergyJson(energy);
   s["table1"] = gait_json["table1"];
@@ -167,10 +196,13 @@ RunResult RunTrial(const RunOptions& options) {
       {"fit_rms_mm", NumberOrNull(fit_rms_mm)},
       {"strides_used", gait.strides.size()},
       {"strides_dropped", gait.dropped_strides},
+      {"strides_kept_out", gait.kept_out.size()},
+      {"bridged_fraction", bridged_share},
       {"warnings", warnings},
       {"thresholds",
        "warnings for fewer than 2 whole strides, under 60 % of marker-frames "
-       "tracked (hidden markers count as untracked), and a fit RMS over 3 × the markers' sigma"}};
+       "tracked (hidden markers count as untracked), a fit RMS over 3 × the markers' sigma, a "
+       "leg bridged in over 20 % of its frames, and strides kept out of the means"}};
 
   result.summary = s;
   result.warnings = warnings;
@@ -196,6 +228,8 @@ RunResult RunTrial(const RunOptions& options) {
   write("joints.csv", JointsCsv(TrialJointRows(fit)));
   write("fit.json", fit_json.dump(2) + "\n");
   write("strides.csv", StridesCsv(gait));
+  write("events.csv", EventsCsv(gait));
+  write("steps.csv", StepsCsv(gait));
   write("cycles.csv", CyclesCsv(NormaliseCycles(gait_input, gait)));
   write("energy.csv", EnergyCsv(subject, fit, energy));
   write("summary.json", s.dump(2) + "\n");

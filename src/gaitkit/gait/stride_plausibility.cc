@@ -1,0 +1,123 @@
+#include "gaitkit/gait/stride_plausibility.h"
+
+#include "gaitkit/gait/stride_analysis.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "gaitkit/util/error.h"
+#include "gaitkit/util/stats.h"
+#include "gaitkit/util/units.h"
+
+namespace gaitkit {
+namespace {
+
+std::string Describe(const std::vector<std::string>& legs, const Stride& s) {
+  char b[200];
+  std::snprintf(b, sizeof b, "stride %d of leg '%s' (touchdown %.3f s, %.1f mm, %.3f s)", s.index,
+                legs[s.leg].c_str(), s.touchdown_s, s.length_m * kMToMm, s.duration_s);
+  return b;
+}
+
+std::string Percent(double fraction) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f %%", 100 * fraction);
+  return b;
+}
+
+}  // namespace
+
+void PlausibilityOptions::Check() const {
+  gaitkit::Check(outlier_mad > 0 && min_outlier_fraction >= 0 && flag_fraction > 0,
+                 "stride plausibility: expected outlier_mad > 0, fractions >= 0");
+}
+
+void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
+                  const PlausibilityOptions& options, std::vector<Stride>* strides,
+                  std::vector<Stride>* kept_out, std::vector<std::string>* warnings) {
+  options.Check();
+  // Impossible strides first: they must not pull the centre.
+  std::vector<Stride> possible;
+  for (Stride& s : *strides) {
+    std::string why;
+    if (s.stance_s < min_phase_s - 1e-9)
+      why = "stance " + std::to_string(s.stance_s).substr(0, 5) + " s shorter than the minimum "
+            "phase " + std::to_string(min_phase_s).substr(0, 5) + " s";
+    else if (s.swing_s < min_phase_s - 1e-9)
+      why = "swing " + std::to_string(s.swing_s).substr(0, 5) + " s shorter than the minimum "
+            "phase " + std::to_string(min_phase_s).substr(0, 5) + " s";
+    else if (!(s.length_m > 0))
+      why = "length not positive (the foot did not move forward)";
+    if (why.empty()) {
+      possible.push_back(s);
+      continue;
+    }
+    s.status = "refused: " + why;
+    warnings->push_back(Describe(legs, s) + " kept out of the means: " + why);
+    kept_out->push_back(s);
+  }
+  std::vector<double> length, duration;
+  for (const Stride& s : possible) length.push_back(s.length_m), duration.push_back(s.duration_s);
+  std::vector<Stride> kept;
+  int flagged = 0;
+  double worst = 0;
+  if (possible.size() >= 3) {
+    const double l0 = Median(length), d0 = Median(duration);
+    const double ls = RobustSigma(length), ds = RobustSigma(duration);
+    for (Stride& s : possible) {
+      const double el = std::abs(s.length_m - l0), ed = std::abs(s.duration_s - d0);
+      const bool out_l = el > options.outlier_mad * ls && el > options.min_outlier_fraction * l0;
+      const bool out_d = ed > options.outlier_mad * ds && ed > options.min_outlier_fraction * d0;
+      if (out_l || out_d) {
+        const std::string why =
+            std::string(out_l ? "length " + Percent(el / l0) : "") +
+            (out_l && out_d ? " and " : "") + (out_d ? "duration " + Percent(ed / d0) : "") +
+            " from the trial's median, beyond " + std::to_string(options.outlier_mad).substr(0, 3) +
+            " robust SDs";
+        s.status = "outlier: " + why;
+        warnings->push_back(Describe(legs, s) + " kept out of the means: " + why);
+        kept_out->push_back(s);
+        continue;
+      }
+      const double off = std::max(el / l0, ed / d0);
+      if (off > options.flag_fraction) ++flagged, worst = std::max(worst, off);
+      kept.push_back(s);
+    }
+  } else {
+    kept = possible;
+    if (possible.size() == 2) {
+      const double off = std::max(std::abs(length[0] - length[1]) / (0.5 * (length[0] + length[1])),
+                                  std::abs(duration[0] - duration[1]) /
+                                      (0.5 * (duration[0] + duration[1])));
+      if (off > options.flag_fraction) flagged = 2, worst = off;
+    }
+  }
+  if (flagged > 0) {
+    warnings->push_back(std::to_string(flagged) + " stride(s) differ from the trial's centre by " +
+                        "more than " + Percent(options.flag_fraction) + " in length or duration " +
+                        "(up to " + Percent(worst) + "): a variable walk, or a stride to check " +
+                        "in strides.csv");
+  }
+  *strides = std::move(kept);
+}
+
+void CheckSteps(const std::vector<std::string>& legs, std::vector<Step>* steps,
+                std::vector<std::string>* warnings) {
+  std::vector<Step> kept;
+  for (const Step& s : *steps) {
+    if (s.length_m > 0) {
+      kept.push_back(s);
+      continue;
+    }
+    char b[240];
+    std::snprintf(b, sizeof b,
+                  "step from leg '%s' to leg '%s' at %.3f s refused: its length %.1f mm is not "
+                  "positive (the feet did not pass each other)",
+                  legs[s.from_leg].c_str(), legs[s.to_leg].c_str(), s.touchdown_s,
+                  s.length_m * kMToMm);
+    warnings->push_back(b);
+  }
+  *steps = std::move(kept);
+}
+
+}  // namespace gaitkit

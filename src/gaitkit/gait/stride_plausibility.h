@@ -1,0 +1,45 @@
+#pragma once
+
+// Sanity limits on whole strides and steps (issue 12): a number that cannot be right is kept
+// out of the means, listed with its reason, and said in the warnings; a number that may be
+// off is kept and flagged.
+//
+// Strides (all legs pooled, so a trial of a few strides still has a centre):
+//  - a stance shorter than the minimum phase, or a stride shorter than two minimum phases,
+//    is refused: DetectContacts merges such phases, so one left is a glitch;
+//  - a stride whose length or duration lies more than `outlier_mad` robust SDs
+//    (1.4826 × MAD) from the pooled median, and also more than `min_outlier_fraction` of the
+//    median away, is kept out ("outlier"). The fraction stops a very regular walk (MAD near
+//    zero) from losing strides that differ by 1 %;
+//  - a kept stride more than `flag_fraction` from the median length or duration is kept but
+//    warned about: no stride can be off by more than 5 % without a warning.
+// With fewer than 3 strides there is no robust centre: two strides that differ by more than
+// `flag_fraction` of their mean are warned about.
+// Steps: a step of zero or negative length (the feet did not pass each other) is refused.
+
+#include <string>
+#include <vector>
+
+namespace gaitkit {
+
+struct Stride;  // stride_analysis.h, which holds these options in GaitOptions
+struct Step;
+
+struct PlausibilityOptions {
+  double outlier_mad = 4;
+  double min_outlier_fraction = 0.05;
+  double flag_fraction = 0.05;
+  void Check() const;
+};
+
+// Moves refused strides from `strides` into `kept_out` (each with its `status`; indices stay
+// those of the leg's whole strides, so strides.csv lists both) and appends the warnings.
+void CheckStrides(const std::vector<std::string>& leg_names, double min_phase_s,
+                  const PlausibilityOptions& options, std::vector<Stride>* strides,
+                  std::vector<Stride>* kept_out, std::vector<std::string>* warnings);
+
+// Removes steps of zero or negative length, with a warning.
+void CheckSteps(const std::vector<std::string>& leg_names, std::vector<Step>* steps,
+                std::vector<std::string>* warnings);
+
+}  // namespace gaitkit
