@@ -69,6 +69,14 @@ gait_events:                # contact = foot near the floor line and nearly stil
   floor_percentile: 0.1     # the floor line is learned from the foot's lowest 10 %
   refine_events: true       # move each event to where the height leaves its stance level
   refine_min_height_mm: 0.2
+  # Thresholds from the trial: each threshold above is a floor, raised to a fraction of the
+  # trial's own scale (speeds: the foot's mean forward speed; heights: its height excursion).
+  speed_fraction_of_walk: 0.1         # speed_on >= 0.1 x walking speed, speed_off >= 0.2 x
+  height_fraction_of_excursion: 0.1   # height_on >= 0.1 x excursion, height_off >= 0.2 x
+  same_footprint_mm: 5      # stances whose footprints lie closer than this are one stance
+  floor_still_speed_mm_s: 50          # a foot slower than this is planted (floor line)...
+  floor_still_fraction_of_walk: 0.1   # ...or than 0.1 x the walking speed, if larger
+  floor_min_still_s: 0.04
 smoothing:                  # joint rates and accelerations for the energy model
   method: savitzky_golay
   cutoff_hz: 12             # a dove's joint angles carry little above ~10 Hz at 2-3 Hz strides

@@ -185,6 +185,22 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
     Check(offset[i] < 0, message + ": check its color rule in " + subject.file);
     report->warnings.push_back(message + "; it is on the far leg, so perhaps hidden throughout");
   }
+  // Frames a colour marker was left out as ambiguous (two candidates of its colour fitting
+  // equally, color_marker_tracker.h): many say a similar colour sits near it (background, or
+  // another marker of the same colour).
+  if (colour_tracker) {
+    const std::vector<int>& ambiguous = colour_tracker->AmbiguousFrames();
+    for (std::size_t k = 0; k < ambiguous.size(); ++k) {
+      const double share = static_cast<double>(ambiguous[k]) / report->frames_read;
+      if (share <= 0.05) continue;
+      report->warnings.push_back(
+          video.string() + ": marker '" + colour_markers[k].name + "' was left not visible in " +
+          std::to_string(ambiguous[k]) + " frames (" + FormatNumber(100 * share) +
+          " %) where two blobs of its colour fitted its motion and links equally: a similar "
+          "colour is near it (background or another marker); its colour rule in " +
+          subject.file + " may be too wide");
+    }
+  }
   if (report->frames_expected > 0 && report->frames_read < report->frames_expected) {
     report->warnings.push_back(
         video.string() + ": the video ended after " + std::to_string(report->frames_read) + " of " +

@@ -17,7 +17,10 @@ void ColorTrackerOptions::Check() const {
 ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
                                        std::vector<std::vector<double>> link_lengths_m,
                                        const ColorTrackerOptions& options)
-    : markers_(std::move(markers)), options_(options), states_(markers_.size()) {
+    : markers_(std::move(markers)),
+      options_(options),
+      states_(markers_.size()),
+      ambiguous_frames_(markers_.size(), 0) {
   options_.Check();
   link_px_ = std::move(link_lengths_m);
   for (auto& row : link_px_) {
@@ -30,6 +33,7 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
     Check(m.color.has_value(), "tracker: marker '" + m.name + "' has no colour rule");
     diameter_px = std::max(diameter_px, m.size_m * options_.px_per_m);
   }
+  diameter_px_ = diameter_px;
   const double area = std::numbers::pi * diameter_px * diameter_px / 4;
   blob_options_.expected_area_px = area;
   blob_options_.min_area_px = std::max(4.0, 0.2 * area);
@@ -41,6 +45,20 @@ namespace {
 // A marker lost with nothing to search near is looked for in the whole frame this often.
 constexpr int kLostSearchEveryFrames = 2;
 }  // namespace
+
+// Another candidate that passed every gate, lies a marker diameter or more from the best (so
+// it is not a piece of the same smeared or cut dot), and is no more than a diameter (at least
+// 3 px) further from the prediction, makes the frame ambiguous.
+bool ColorMarkerTracker::Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
+                                   const ColorBlob& best, double best_score) const {
+  const double margin = std::max(3.0, diameter_px_);
+  for (const auto& [score, blob] : passed) {
+    if (blob == &best) continue;
+    if ((blob->centre_px - best.centre_px).norm() < diameter_px_) continue;
+    if (score - best_score <= margin) return true;
+  }
+  return false;
+}
 
 std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   // Only the pixels a search reads are turned into HSV: the windows around the predictions,
@@ -102,6 +120,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
                                2 * w, 2 * w);
     }
     const ColorBlob* best = nullptr;
+    bool ambiguous = false;
     std::vector<ColorBlob> blobs;
     for (int attempt = 0; attempt < 2 && !best; ++attempt) {
       cv::Rect roi;  // empty: the whole frame
@@ -123,6 +142,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       convert(roi);
       blobs = DetectColorBlobs(hsv_, *markers_[i].color, blob_options_, roi);
       double best_score = 1e18;
+      std::vector<std::pair<double, const ColorBlob*>> passed;
       for (const ColorBlob& b : blobs) {
         if (b.confidence < options_.min_confidence) continue;
         if (prediction && (b.centre_px - *prediction).norm() > gate) continue;
@@ -135,8 +155,16 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
         }
         if (!consistent) continue;
         const double score = prediction ? (b.centre_px - *prediction).norm() : -b.confidence;
+        passed.emplace_back(score, &b);
         if (score < best_score) best_score = score, best = &b;
       }
+      if (best && prediction) ambiguous = Ambiguous(passed, *best, best_score);
+    }
+    if (ambiguous) {
+      // Two candidates of the marker's colour agree with its motion and its links about as
+      // well: report none rather than a guess (the fit bridges the frame).
+      ++ambiguous_frames_[i];
+      best = nullptr;
     }
     if (best) {
       out[i] = {true, best->centre_px, best->confidence};

@@ -7,10 +7,14 @@
 // prediction is searched; a marker lost for more than two frames is looked for in the whole
 // frame again. A marker that
 // is not found is reported as not visible: no position is invented (the fit bridges gaps).
+// Nor is a guess reported: when a second candidate, a marker's width or more away from the
+// best, agrees with the prediction and the links about as well (within a marker diameter),
+// the frame is ambiguous and the marker not visible (issue 12: no confident wrong point).
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "gaitkit/detect/color_blob_detector.h"
@@ -48,6 +52,9 @@ class ColorMarkerTracker {
   // One frame, in time order. `bgr` is the decoded frame.
   std::vector<TrackedMarker> Track(const cv::Mat& bgr);
 
+  // Per marker: frames left not visible because two candidates fitted about equally well.
+  const std::vector<int>& AmbiguousFrames() const { return ambiguous_frames_; }
+
  private:
   struct State {
     std::optional<Eigen::Vector2d> last, before_last;  // previous two positions
@@ -59,7 +66,12 @@ class ColorMarkerTracker {
   ColorTrackerOptions options_;
   ColorBlobOptions blob_options_;
   std::vector<State> states_;
+  std::vector<int> ambiguous_frames_;
+  double diameter_px_ = 0;
   cv::Mat hsv_;
+
+  bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
+                 const ColorBlob& best, double best_score) const;
 };
 
 }  // namespace gaitkit
