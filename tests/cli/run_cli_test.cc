@@ -10,6 +10,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -86,7 +88,8 @@ TEST_P(RunEndToEndTest, MatchesTheTruth) {
   ASSERT_EQ(run.code, 0) << run.out;
   EXPECT_THAT(run.out, HasSubstr("Table 1 row"));
   for (const char* f : {"markers.csv", "track.json", "joints.csv", "fit.json", "strides.csv",
-                        "cycles.csv", "energy.csv", "summary.json", "overlay.mp4"}) {
+                        "events.csv", "steps.csv", "cycles.csv", "energy.csv", "summary.json",
+                        "overlay.mp4"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
 
@@ -142,6 +145,28 @@ TEST_P(RunEndToEndTest, MatchesTheTruth) {
   EXPECT_NEAR(duty, double(tg["duty_factor"]), 0.02);
   EXPECT_LT(angle_rms, 1.5);
   EXPECT_LT(relative(ke, ke_truth), 0.03);
+
+  // Issue 12, defect 5: summary.json's angle ranges come from observed frames only, so they
+  // lie within the true range over the clip give or take the fit's error there (5°: over
+  // twice the 1.5° RMS bound above, for the peaks). Bridged frames pinned at a joint limit
+  // (dove_slow's far leg: ankle 170°, knee −10°) fall outside it.
+  std::map<std::string, std::array<double, 4>> truth_range;  // knee min, max, ankle min, max
+  for (std::size_t r = 1; r < truth_joints.size(); ++r) {
+    auto [it, fresh] = truth_range.try_emplace(truth_joints[r][2],
+                                               std::array<double, 4>{1e9, -1e9, 1e9, -1e9});
+    const double knee = std::stod(truth_joints[r][4]), ankle = std::stod(truth_joints[r][5]);
+    it->second = {std::min(it->second[0], knee), std::max(it->second[1], knee),
+                  std::min(it->second[2], ankle), std::max(it->second[3], ankle)};
+  }
+  for (const auto& [leg, range] : truth_range) {
+    const nlohmann::json& a = s["angles_deg"][leg];
+    if (!a["knee"]["min"].is_number()) continue;  // a leg with no observed frame
+    EXPECT_GE(double(a["knee"]["min"]), range[0] - 5) << leg;
+    EXPECT_LE(double(a["knee"]["max"]), range[1] + 5) << leg;
+    EXPECT_GE(double(a["ankle"]["min"]), range[2] - 5) << leg;
+    EXPECT_LE(double(a["ankle"]["max"]), range[3] + 5) << leg;
+  }
+  EXPECT_TRUE(s["quality"].contains("bridged_fraction"));
 
   for (const auto& [leg, segments] : truth["link_lengths_mm"].items()) {
     for (const auto& [segment, length] : segments.items()) {
