@@ -115,12 +115,14 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
     const double p = ShapeExponent(h1, h2, h3);
     t_from_j1 = std::min(tau(h1, h2, p), dt / (1 - std::pow(gate / h1, 1 / p)));
     t_from_j1 = std::min(t_from_j1, 3 * dt);
-  } else if (h3 > 0 && swing_s > 2 * dt) {
-    // A low frame rate: the clear frames reach the apex, where no power law holds. The whole
-    // swing then: h = A·sin^p(π·u / T) with u the time from the event and T the swing's
-    // duration, p read off the three frames.
+  } else if (h3 > 0 && swing_frames > 2 && swing_frames <= 6) {
+    // A low frame rate (a swing of 6 frames or fewer): the clear frames reach the apex, where
+    // no power law holds. The whole swing then: h = A·sin^p(π·u / T) with u the time from the
+    // event and T the swing's duration, p read off the three frames. (At higher rates the
+    // half-sine's sensitivity to T, known only to a frame, costs more than it gains.)
     t_from_j1 = std::min(HalfSineTau(h1, h2, h3, dt, swing_s), dt / (1 - std::pow(gate / h1, 0.5)));
   } else {
+    // A foot that leaves with continuous velocity: h ∝ τ² (√h linear in time).
     t_from_j1 = bounded(2);
   }
   return time_s[j1] - step * t_from_j1;
