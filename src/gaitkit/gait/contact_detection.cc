@@ -107,7 +107,7 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
     return std::min({tau(h1, h2, p), bound, 3 * dt});
   };
   double t_from_j1 = 0;
-  if (h0 > std::max(3 * noise, 1e-7) && h0 < h1) {
+  if (h0 > std::max(3 * noise, 1e-5) && h0 < h1) {
     // The frame on the level is measurably in the air: the three frames nearest the event.
     t_from_j1 = dt + std::min(tau(h0, h1, ShapeExponent(h0, h1, h2)), dt);
   } else if (h3 > h2 && h3 <= 0.5 * apex) {
