@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     const gaitkit::Subject subject = gaitkit::LoadSubject(argv[1]);
     const std::vector<gaitkit::MarkerRow> rows = gaitkit::ReadMarkersCsv(argv[2]);
     gaitkit::TrialFit fit = gaitkit::FitTrial(subject, rows, subject.fit);
-    const gaitkit::GaitAnalysis gait = gaitkit::AnalyseTrialGait(subject, rows, &fit);
+    const gaitkit::GaitAnalysis gait = gaitkit::AnalyseTrialGait(subject, rows, fit);
     std::printf("stride_length_mm %.3f strides %zu\n", 1e3 * gait.summary.stride_length_m.mean,
                 gait.strides.size());
     return std::isfinite(gait.summary.stride_length_m.mean) ? 0 : 1;

@@ -14,6 +14,11 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
     t.foot_m = leg.foot_m;
     t.hip_m = leg.hip_m;
     t.q_rad = leg.q;
+    // Angles the fit's prior bridged (a marker of the leg missing) are not observations.
+    if (leg.bridged.size() == static_cast<std::size_t>(n)) {
+      t.angles_observed.resize(n);
+      for (int k = 0; k < n; ++k) t.angles_observed[k] = !leg.bridged[k];
+    }
     if (rows) {
       std::string distal;
       int distal_frame = -1;
@@ -32,10 +37,12 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
 }
 
 GaitAnalysis AnalyseTrialGait(const std::vector<MarkerSpec>& markers,
-                              const ContactOptions& contact, const std::vector<MarkerRow>& rows,
-                              const TrialFit& fit, GaitInput* input) {
+                              const ContactOptions& contact, const FloorLineOptions& floor,
+                              const std::vector<MarkerRow>& rows, const TrialFit& fit,
+                              GaitInput* input) {
   GaitOptions options;
   options.contact = contact;
+  options.floor = floor;
   GaitInput built = GaitInputFromFit(markers, fit, &rows);
   GaitAnalysis gait = AnalyseGait(built, options);
   if (input) *input = std::move(built);

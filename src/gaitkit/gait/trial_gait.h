@@ -25,8 +25,9 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
 // shows: joints.csv's `contact`, the overlay's phases, the strides. The fit is not changed.
 // `input`, when given, receives the gait input built from the fit (for NormaliseCycles).
 GaitAnalysis AnalyseTrialGait(const std::vector<MarkerSpec>& markers,
-                              const ContactOptions& contact, const std::vector<MarkerRow>& rows,
-                              const TrialFit& fit, GaitInput* input = nullptr);
+                              const ContactOptions& contact, const FloorLineOptions& floor,
+                              const std::vector<MarkerRow>& rows, const TrialFit& fit,
+                              GaitInput* input = nullptr);
 // Each leg's contacts of a gait analysis, in the fit's leg order (for TrialJointRows).
 std::vector<ContactEvents> GaitContacts(const GaitAnalysis& analysis);
 

@@ -19,7 +19,7 @@ inline GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
 
 inline GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
                                      const TrialFit& fit, GaitInput* input = nullptr) {
-  return AnalyseTrialGait(subject.markers, subject.contact, rows, fit, input);
+  return AnalyseTrialGait(subject.markers, subject.contact, subject.floor_line, rows, fit, input);
 }
 
 }  // namespace gaitkit

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "gaitkit/gait/cycle_normalization.h"
+#include "gaitkit/gait/event_table.h"
 #include "gaitkit/io/dlc_writer.h"
 #include "gaitkit/io/mot_writer.h"
 #include "gaitkit/io/trc_writer.h"
@@ -31,6 +32,12 @@ void WriteFitJson(const TrialResults& r, StagedFolder& folder, const std::string
 }
 void WriteStrides(const TrialResults& r, StagedFolder& folder, const std::string& name) {
   folder.WriteFile(name, StridesCsv(*r.gait));
+}
+void WriteEvents(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, EventsCsv(*r.gait));
+}
+void WriteSteps(const TrialResults& r, StagedFolder& folder, const std::string& name) {
+  folder.WriteFile(name, StepsCsv(*r.gait));
 }
 void WriteCycles(const TrialResults& r, StagedFolder& folder, const std::string& name) {
   folder.WriteFile(name, CyclesCsv(NormaliseCycles(*r.gait_input, *r.gait)));
@@ -97,6 +104,10 @@ const std::vector<OutputFile> kOutputs = {
      Always, WriteFitJson},
     {"strides.csv", OutputStage::kGait, "one row per whole stride and leg", Always,
      WriteStrides},
+    {"events.csv", OutputStage::kGait, "every touchdown and lift-off of every observed foot",
+     Always, WriteEvents},
+    {"steps.csv", OutputStage::kGait, "one row per step (a touchdown to the other foot's next)",
+     Always, WriteSteps},
     {"cycles.csv", OutputStage::kGait, "joint angles over 0-100 % of the stride", Always,
      WriteCycles},
     {"energy.csv", OutputStage::kEnergy, "per frame and segment: energies, torques, powers",

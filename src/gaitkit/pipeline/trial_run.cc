@@ -108,7 +108,7 @@ RunResult RunTrial(const RunOptions& options) {
   warnings.insert(warnings.end(), energy.warnings.begin(), energy.warnings.end());
 
   lap("energy");
-  for (const std::string& w : TrialQualityWarnings(subject, tracked_fraction, TrialFitRmsMm(fit)))
+  for (const std::string& w : TrialQualityWarnings(subject, tracked_fraction, fit))
     warnings.push_back(w);
 
   SummarySources sources;

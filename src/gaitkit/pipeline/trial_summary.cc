@@ -15,11 +15,15 @@ namespace {
 // 72-88 % of marker-frames, so only under 60 % says the tracking itself is failing.
 constexpr double kLowTrackedFraction = 0.6;
 constexpr double kHighFitRmsFactor = 3.0;  // fit RMS over 3 × the markers' sigma
+// A leg whose pose the fit's prior bridged (a marker missing) in more than this share of the
+// frames: its angles there are guesses, and its summary ranges exclude them.
+constexpr double kHighBridgedFraction = 0.2;
 
 }  // namespace
 
 std::vector<std::string> TrialQualityWarnings(const Subject& subject, double tracked_fraction,
-                                              double fit_rms_mm) {
+                                              const TrialFit& fit) {
+  const double fit_rms_mm = TrialFitRmsMm(fit);
   std::vector<std::string> warnings;
   if (tracked_fraction < kLowTrackedFraction) {
     char w[160];
@@ -33,6 +37,16 @@ std::vector<std::string> TrialQualityWarnings(const Subject& subject, double tra
                   "high fit residual: %.2f mm RMS, over %.0f × the markers' %.2f mm sigma "
                   "(wrong subject file, lateral offsets or calibration?)",
                   fit_rms_mm, kHighFitRmsFactor, subject.fit.marker_sigma_m * kMToMm);
+    warnings.push_back(w);
+  }
+  for (const JointAngleRange& range : JointAngleRanges(fit)) {
+    if (range.bridged_fraction <= kHighBridgedFraction) continue;
+    char w[240];
+    std::snprintf(w, sizeof w,
+                  "leg '%s' bridged in %.1f %% of its frames (over %.0f %%): the fit's prior, "
+                  "not a marker, gives its angles there; its ranges and cycles use the "
+                  "observed frames only",
+                  range.leg.c_str(), 100 * range.bridged_fraction, 100 * kHighBridgedFraction);
     warnings.push_back(w);
   }
   return warnings;
@@ -59,10 +73,13 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
     s["link_lengths_sd_mm"][leg.leg] = lengths["link_lengths_sd_mm"];
   }
   s["gait"] = GaitJson(gait);
+  nlohmann::json bridged_share = nlohmann::json::object();
   for (const JointAngleRange& range : JointAngleRanges(fit)) {
+    auto limit = [&](double v) { return range.observed ? nlohmann::json(v) : nlohmann::json(); };
     s["angles_deg"][range.leg] = {
-        {"knee", {{"min", range.knee_min_deg}, {"max", range.knee_max_deg}}},
-        {"ankle", {{"min", range.ankle_min_deg}, {"max", range.ankle_max_deg}}}};
+        {"knee", {{"min", limit(range.knee_min_deg)}, {"max", limit(range.knee_max_deg)}}},
+        {"ankle", {{"min", limit(range.ankle_min_deg)}, {"max", limit(range.ankle_max_deg)}}}};
+    bridged_share[range.leg] = range.bridged_fraction;
   }
   s["energy"] = EnergyJson(*r.energy);
   s["table1"] = Table1Json(MakeTable1Row(gait.summary, subject.mass_kg));
@@ -71,10 +88,13 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
       {"fit_rms_mm", NumberOrNull(TrialFitRmsMm(fit))},
       {"strides_used", gait.strides.size()},
       {"strides_dropped", gait.dropped_strides},
+      {"strides_kept_out", gait.kept_out.size()},
+      {"bridged_fraction", bridged_share},
       {"warnings", warnings},
       {"thresholds",
        "warnings for fewer than 2 whole strides, under 60 % of marker-frames "
-       "tracked (hidden markers count as untracked), and a fit RMS over 3 × the markers' sigma"}};
+       "tracked (hidden markers count as untracked), a fit RMS over 3 × the markers' sigma, a "
+       "leg bridged in over 20 % of its frames, and strides kept out of the means"}};
   return s;
 }
 

@@ -17,9 +17,10 @@ struct SummarySources {
   std::filesystem::path subject, video, markers;  // markers: the markers.csv the fit read
 };
 
-// Warnings for a tracked fraction under 60 % and a fit RMS over 3 × the markers' sigma.
+// Warnings for a tracked fraction under 60 %, a fit RMS over 3 × the markers' sigma and a leg
+// bridged in over 20 % of its frames.
 std::vector<std::string> TrialQualityWarnings(const Subject& subject, double tracked_fraction,
-                                              double fit_rms_mm);
+                                              const TrialFit& fit);
 
 // The summary object; `results` must hold the fit, gait and energy stages (and the track
 // stage for a video). `warnings` are all of the trial's, in stage order.
