@@ -23,6 +23,7 @@ gaitkit_add_test(dynamics_test
 gaitkit_add_test(gait_test
   SOURCES gait/contact_detection_test.cc gait/gait_parameters_test.cc gait/stride_analysis_test.cc gait/sample_truth_gait_test.cc
           gait/cycle_normalization_test.cc gait/floor_line_test.cc
+          gait/treadmill_test.cc
   DEPS gaitkit::gait nlohmann_json::nlohmann_json)
 gaitkit_add_test(pipeline_test
   SOURCES
@@ -37,6 +38,9 @@ gaitkit_add_test(pipeline_test
     pipeline/track_run_test.cc
     pipeline/trial_energy_test.cc
     pipeline/trial_fit_test.cc
+  DEPS gaitkit::pipeline gaitkit::fit nlohmann_json::nlohmann_json)
+gaitkit_add_test(treadmill_run_test
+  SOURCES pipeline/treadmill_run_test.cc
   DEPS gaitkit::pipeline gaitkit::fit nlohmann_json::nlohmann_json)
 gaitkit_add_test(ostrich_test
   SOURCES pipeline/opensim_motion_test.cc pipeline/ostrich_test.cc

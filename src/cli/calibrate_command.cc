@@ -1,6 +1,8 @@
 // gaitkit calibrate {intrinsics, plane, board}: camera calibration (DESIGN.md §3-4).
 //   intrinsics --board B (--images FILE... | --video FILE [--step N]) -o camera.yaml
 //   plane --camera camera.yaml --board B --image FILE -o plane.yaml [--floor-points CSV]
+//   plane --scale U1,V1,U2,V2:DIST_MM [--origin U,V] [--camera camera.yaml | --image FILE |
+//         --size WxH] -o plane.yaml        (ruler-only; camera.yaml written beside it if none)
 //   board --board B --print FILE.png|FILE.pdf [--dpi N]
 
 #include <cmath>
@@ -8,6 +10,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,9 +21,12 @@
 #include "gaitkit/camera/board_target.h"
 #include "gaitkit/camera/camera_file.h"
 #include "gaitkit/camera/intrinsic_calibration.h"
+#include "gaitkit/camera/scale_plane.h"
 #include "gaitkit/camera/view_selection.h"
 #include "gaitkit/camera/walking_plane.h"
+#include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
+#include <opencv2/imgcodecs.hpp>
 
 namespace gaitkit::cli {
 namespace {
@@ -88,17 +95,73 @@ Action SetupIntrinsics(CLI::App* sub) {
   };
 }
 
+// Ruler-only: `gaitkit calibrate plane --scale` (camera/scale_plane.h).
+template <class Args>
+int RunScalePlane(const Args& a) {
+  if (!a.board.empty() || !a.floor_points.empty()) {
+    std::cerr << "gaitkit calibrate plane: --scale takes no --board or --floor-points\n";
+    return kExitBadUsage;
+  }
+  const ScaleBar bar = ParseScaleBar(a.scale);
+  std::optional<Eigen::Vector2d> origin;
+  if (!a.origin.empty()) origin = ParsePixel(a.origin, "--origin");
+  CheckOutput(a.out, a.force);
+  CameraModel camera;
+  std::string camera_out;
+  if (!a.camera.empty()) {
+    camera = ReadCameraFile(a.camera);
+  } else {
+    int w = 0, h = 0;
+    if (!a.image.empty()) {
+      const cv::Mat image = cv::imread(a.image, cv::IMREAD_GRAYSCALE);
+      Check(!image.empty(), a.image + ": cannot read the image (for its resolution)");
+      w = image.cols, h = image.rows;
+    } else {
+      char x = 0;
+      std::istringstream in(a.size);
+      if (a.size.empty() || !(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 ||
+          !in.eof()) {
+        std::cerr << "gaitkit calibrate plane: --scale without --camera needs --image FILE or "
+                     "--size WxH (e.g. 1280x720) for the camera's resolution\n";
+        return kExitBadUsage;
+      }
+    }
+    camera = ScaleOnlyCamera(w, h, bar);
+    camera_out = (std::filesystem::path(a.out).parent_path() / "camera.yaml").string();
+    CheckOutput(camera_out, a.force);
+  }
+  const WalkingPlane plane = ScaleOnlyPlane(camera, !a.camera.empty(), bar, origin);
+  if (!camera_out.empty()) {
+    WriteFileAtomically(camera_out, ScaleOnlyCameraFileText(camera), a.force);
+    std::cout << "wrote " << camera_out << " (undistorted, " << camera.width_px << "x"
+              << camera.height_px << " px; no camera.yaml was given)\n";
+  }
+  WritePlaneFile(a.out, plane, a.force);
+  std::printf("scale %.4f px/mm from %.1f px over %.2f mm; %s\n",
+              (bar.first_px - bar.second_px).norm() / (bar.distance_m * 1e3),
+              (bar.first_px - bar.second_px).norm(), bar.distance_m * 1e3,
+              ScaleOnlyLimitations(plane).c_str());
+  std::cout << "wrote " << a.out << "\n";
+  return kExitOk;
+}
+
 Action SetupPlane(CLI::App* sub) {
   struct Args {
-    std::string camera, board, image, out, floor_points;
+    std::string camera, board, image, out, floor_points, scale, origin, size;
     double floor_offset_mm = 0;
     bool force = false;
   };
   auto a = std::make_shared<Args>();
-  sub->add_option("--camera", a->camera, "camera.yaml from `calibrate intrinsics`")->required();
-  sub->add_option("--board", a->board, "Board file or inline spec")->required();
-  sub->add_option("--image", a->image, "One image of the board standing in the walking plane")
-      ->required();
+  sub->add_option("--camera", a->camera, "camera.yaml from `calibrate intrinsics`");
+  sub->add_option("--board", a->board, "Board file or inline spec");
+  sub->add_option("--image", a->image,
+                  "One image of the board standing in the walking plane (with --scale: any "
+                  "frame, for its resolution)");
+  sub->add_option("--scale", a->scale,
+                  "Ruler-only: two pixels of a scale bar in the plane and their distance, "
+                  "U1,V1,U2,V2:DIST_MM (no board; the plane is taken as facing the camera)");
+  sub->add_option("--origin", a->origin, "With --scale: the pixel of the plane's origin, U,V");
+  sub->add_option("--size", a->size, "With --scale and no camera or image: the resolution WxH");
   sub->add_option("--floor-points", a->floor_points,
                   "Optional CSV of u_px,v_px pixels on the floor (e.g. stance footprints): "
                   "levels X onto the floor line and puts the floor at Y = 0");
@@ -107,7 +170,17 @@ Action SetupPlane(CLI::App* sub) {
       ->capture_default_str();
   sub->add_option("-o,--out", a->out, "Output plane.yaml (OpenCV FileStorage)")->required();
   sub->add_flag("--force", a->force, "Overwrite an existing output");
-  return [a] {
+  return [a]() -> int {
+    if (!a->scale.empty()) return RunScalePlane(*a);
+    if (a->camera.empty() || a->board.empty() || a->image.empty()) {
+      std::cerr << "gaitkit calibrate plane: give --camera, --board and --image (a board in the "
+                   "plane), or --scale U1,V1,U2,V2:DIST_MM (a ruler)\n";
+      return kExitBadUsage;
+    }
+    if (!a->origin.empty() || !a->size.empty()) {
+      std::cerr << "gaitkit calibrate plane: --origin and --size go with --scale\n";
+      return kExitBadUsage;
+    }
     CheckOutput(a->out, a->force);
     const CameraModel camera = ReadCameraFile(a->camera);
     const Board board = ParseBoard(a->board);

@@ -1,6 +1,8 @@
 // gaitkit run --subject S.yaml --camera camera.yaml --plane plane.yaml --video V -o DIR
 // gaitkit run --subject S.yaml --markers FILE [--camera … --plane …] [--mapping M] -o DIR
+// gaitkit run --trial trial.yaml -o DIR            (the flags above override the trial file)
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -21,7 +23,17 @@ Command RunCommand() {
                  mapping = std::make_shared<std::string>(), out = std::make_shared<std::string>();
             auto fps = std::make_shared<double>(0);
             auto no_overlay = std::make_shared<bool>(false);
-            sub->add_option("--subject", *subject, "Subject file (YAML)")->required();
+            auto trial = std::make_shared<std::string>(),
+                 treadmill = std::make_shared<std::string>();
+            auto incline = std::make_shared<double>(std::nan(""));
+            sub->add_option("--subject", *subject, "Subject file (YAML; or from --trial)");
+            sub->add_option("--trial", *trial,
+                            "trial.yaml: subject, calibration, video or markers, fps, "
+                            "treadmill, incline, frame range, notes (other flags override it)");
+            sub->add_option("--treadmill", *treadmill,
+                            "auto (detect; the default), none, or the belt speed in mm/s");
+            sub->add_option("--incline-deg", *incline,
+                            "Ramp or belt incline in degrees, rising along travel");
             sub->add_option("--camera", *camera, "camera.yaml (for a video or pixel points)");
             sub->add_option("--plane", *plane, "plane.yaml (for a video or pixel points)");
             sub->add_option("--video", *video, "The gait video to track");
@@ -40,7 +52,36 @@ Command RunCommand() {
               options.out_dir = *out;
               if (*fps > 0) options.fps = *fps;
               options.overlay = !*no_overlay;
+              if (std::isfinite(*incline)) options.incline_deg = *incline;
               try {
+                if (!treadmill->empty()) {
+                  if (*treadmill == "auto") {
+                    options.treadmill.mode = TreadmillMode::kAuto;
+                  } else if (*treadmill == "none") {
+                    options.treadmill.mode = TreadmillMode::kNone;
+                  } else {
+                    std::size_t used = 0;
+                    double v = std::nan("");
+                    try {
+                      v = std::stod(*treadmill, &used);
+                    } catch (const std::exception&) {
+                    }
+                    Check(used == treadmill->size() && std::isfinite(v) && v > 0,
+                          "--treadmill: expected auto, none or a belt speed in mm/s > 0, got '" +
+                              *treadmill + "'");
+                    options.treadmill.mode = TreadmillMode::kGiven;
+                    options.treadmill.given_belt_speed_m_s = v / 1000;
+                  }
+                }
+              } catch (const Error& e) {
+                std::cerr << "gaitkit run: " << e.what() << "\n";
+                return kExitBadUsage;
+              }
+              // A bad trial file is bad input (exit 1, from main).
+              if (!trial->empty()) options = WithTrialFile(*trial, options, !treadmill->empty());
+              try {
+                gaitkit::Check(!options.subject.empty(),
+                               "run: --subject (or a trial file with subject:) is required");
                 options.Check();
               } catch (const Error& e) {  // a wrong combination of options: bad usage
                 std::cerr << "gaitkit run: " << e.what() << "\n";

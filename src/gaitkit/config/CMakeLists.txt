@@ -3,5 +3,6 @@ gaitkit_add_library(config
   SOURCES
     scene_config.cc
     subject.cc
+    trial_config.cc
   DEPS gaitkit::camera gaitkit::fit gaitkit::gait gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
        yaml-cpp)

@@ -64,7 +64,7 @@ void ParseSubjectSection(const YamlReader& node, const std::filesystem::path& sc
 
 void ParseGaitSection(const YamlReader& node, LoadedScene* out) {
   node.CheckKeys({"preset", "stride_length_mm", "stride_frequency_hz", "duty_factor", "strides",
-                  "direction", "start_x_mm", "posture"});
+                  "direction", "start_x_mm", "posture", "treadmill", "incline_deg"});
   SceneMotion& m = out->scene.motion;
   if (auto preset = node.Optional("preset")) {
     for (const char* key : {"stride_length_mm", "stride_frequency_hz", "duty_factor"}) {
@@ -92,6 +92,22 @@ void ParseGaitSection(const YamlReader& node, LoadedScene* out) {
   }
   m.right_to_left = direction == "left";
   m.start_x_m = node["start_x_mm"].Number("the hip's X in the plane at t = 0, mm") * kMmToM;
+  if (auto t = node.Optional("treadmill")) {
+    // {belt_speed_mm_s: V, change_at_s: T, speed_after_mm_s: V2}: the belt under the gait.
+    t->CheckKeys({"belt_speed_mm_s", "change_at_s", "speed_after_mm_s"});
+    m.belt_speed_m_s = (*t)["belt_speed_mm_s"].PositiveNumber("a belt speed in mm/s, > 0") * kMmToM;
+    if (t->Has("change_at_s") != t->Has("speed_after_mm_s"))
+      t->Fail("change_at_s and speed_after_mm_s go together");
+    if (t->Has("change_at_s")) {
+      m.belt_change_s = (*t)["change_at_s"].NonNegativeNumber("a time in s, >= 0");
+      m.belt_speed_after_m_s =
+          (*t)["speed_after_mm_s"].PositiveNumber("a belt speed in mm/s, > 0") * kMmToM;
+    }
+  }
+  if (auto inc = node.Optional("incline_deg")) {
+    m.incline_rad = inc->Number("a ramp angle in degrees, rising along travel") * kDegToRad;
+    if (std::abs(m.incline_rad) > 30 * kDegToRad) inc->Fail("expected an incline within ±30 deg");
+  }
   if (auto p = node.Optional("posture")) {
     p->CheckKeys({"hip_height_mm", "tarsus_touchdown_deg", "tarsus_liftoff_deg", "swing_tuck_deg",
                   "clearance_mm", "hip_bob_mm", "hip_surge_mm"});

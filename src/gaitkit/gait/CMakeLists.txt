@@ -1,4 +1,5 @@
 gaitkit_add_library(gait
   SOURCES contact_detection.cc cycle_normalization.cc floor_line.cc gait_parameters.cc
           stride_analysis.cc table1_row.cc
+          treadmill.cc
   DEPS gaitkit::util)

@@ -6,6 +6,7 @@ gaitkit_add_library(pipeline
     overlay_video.cc
     synth_run.cc
     track_run.cc
+    treadmill_summary.cc
     trial_energy.cc
     trial_fit.cc
     trial_run.cc

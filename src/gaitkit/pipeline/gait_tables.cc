@@ -91,12 +91,18 @@ GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
 }
 
 GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
-                              TrialFit* fit, GaitInput* input) {
+                              TrialFit* fit, GaitInput* input,
+                              const TreadmillOptions& treadmill,
+                              TreadmillEstimate* treadmill_out) {
   GaitOptions options;
   options.contact = subject.contact;
   GaitInput built = GaitInputFromFit(subject, *fit, &rows);
+  TreadmillEstimate belt = EstimateTreadmill(built, treadmill);
+  built = ToBeltFrame(built, belt);
   GaitAnalysis gait = AnalyseGait(built, options);
+  gait.warnings.insert(gait.warnings.begin(), belt.warnings.begin(), belt.warnings.end());
   if (input) *input = std::move(built);
+  if (treadmill_out) *treadmill_out = std::move(belt);
   for (std::size_t l = 0; l < fit->legs.size(); ++l) fit->contacts[l] = gait.legs[l].contacts;
   return gait;
 }

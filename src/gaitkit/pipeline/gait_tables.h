@@ -12,6 +12,7 @@
 #include "gaitkit/gait/cycle_normalization.h"
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/gait/table1_row.h"
+#include "gaitkit/gait/treadmill.h"
 #include "gaitkit/config/subject.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
@@ -39,8 +40,12 @@ GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
 // (joints.csv's `contact`, the overlay's phases) are replaced by the gait stage's, found on the
 // levelled foot paths, so every output of a trial shows the same events.
 // `input`, when given, receives the gait input built from the fit (for NormaliseCycles).
+// On a treadmill (gait/treadmill.h: detected, or stated in `treadmill`) the paths go to the
+// belt frame first; `treadmill_out` receives the estimate.
 GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
-                              TrialFit* fit, GaitInput* input = nullptr);
+                              TrialFit* fit, GaitInput* input = nullptr,
+                              const TreadmillOptions& treadmill = {},
+                              TreadmillEstimate* treadmill_out = nullptr);
 
 std::string StridesCsv(const GaitAnalysis& analysis);
 std::string CyclesCsv(const std::vector<CycleCurves>& curves);

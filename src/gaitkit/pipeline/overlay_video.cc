@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -23,7 +24,8 @@ cv::Point2f ToCv(const Eigen::Vector2d& p) {
 
 void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
                        const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
-                       const std::filesystem::path& out, bool force) {
+                       const std::filesystem::path& out, bool force,
+                       const TreadmillEstimate* treadmill) {
   namespace fs = std::filesystem;
   Check(force || !fs::exists(out), out.string() + ": already exists; pass --force to overwrite it");
   cv::VideoCapture capture(video.string());
@@ -87,7 +89,8 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
           cv::line(image, joints[j - 1], joints[j], colour, thickness, cv::LINE_AA);
         for (const cv::Point2f& p : joints)
           cv::circle(image, p, thickness + 1, colour, -1, cv::LINE_AA);
-        phases += "  " + leg.leg + (stance ? ": stance" : ": swing");
+        const bool belt = treadmill && treadmill->treadmill;
+        phases += "  " + leg.leg + (stance ? (belt ? ": stance (on belt)" : ": stance") : ": swing");
       }
       for (const MarkerRow* r : markers_of[f]) {
         cv::circle(image, cv::Point2f(static_cast<float>(r->u_px), static_cast<float>(r->v_px)), 6,
@@ -95,6 +98,11 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
       }
       char text[160];
       std::snprintf(text, sizeof text, "frame %d  t = %.3f s", f, fit.time_s[f]);
+      if (treadmill && treadmill->treadmill && f < static_cast<int>(treadmill->speed_m_s.size())) {
+        const std::size_t used = std::strlen(text);
+        std::snprintf(text + used, sizeof text - used, "  belt %.0f mm/s",
+                      treadmill->speed_m_s[f] * 1000);
+      }
       for (int pass = 0; pass < 2; ++pass) {  // dark outline, then white text: legible anywhere
         const cv::Scalar c = pass ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0);
         const int t = pass ? 1 : 4;

@@ -5,7 +5,8 @@
 // ankle and foot joined by segments, green in stance and orange in swing (from the detected
 // contacts), the far leg thinner; every marker the tracker reported as a white ring (a hidden
 // marker gets nothing: nothing was measured there); the frame number, time and each leg's
-// phase in the corner. Fitted points go back to pixels through the walking plane at each
+// phase in the corner; on a treadmill also the belt speed in that frame, and a stance foot
+// reads "on belt". Fitted points go back to pixels through the walking plane at each
 // leg's lateral offset, unmirrored for a right-to-left walk.
 
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/config/subject.h"
+#include "gaitkit/gait/treadmill.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
 
@@ -23,6 +25,7 @@ namespace gaitkit {
 // copied without drawing. Throws Error for a video that cannot be read or written.
 void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const TrialFit& fit,
                        const std::vector<MarkerRow>& markers, const std::filesystem::path& video,
-                       const std::filesystem::path& out, bool force);
+                       const std::filesystem::path& out, bool force,
+                       const TreadmillEstimate* treadmill = nullptr);
 
 }  // namespace gaitkit

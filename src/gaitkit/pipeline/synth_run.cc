@@ -41,10 +41,10 @@ void WriteImage(const fs::path& path, const cv::Mat& image, bool force) {
 
 // Sagittal coordinates as DESIGN.md §2 reports them: the plane frame, turned 180° about Y for
 // a subject walking right to left.
-Eigen::Vector2d ReportedSagittal(const SynthScene& scene, const Eigen::Vector2d& p_gait) {
-  const double x_plane =
-      scene.motion.start_x_m + (scene.motion.right_to_left ? -p_gait.x() : p_gait.x());
-  return {scene.motion.right_to_left ? -x_plane : x_plane, p_gait.y()};
+// A treadmill's belt and a ramp's incline act first (scene_geometry.h), at time t.
+Eigen::Vector2d ReportedSagittal(const SceneGeometry& g, const Eigen::Vector2d& p_gait, double t) {
+  const Eigen::Vector3d p = g.SagittalToPlane(g.OnBelt(p_gait, t), 0);
+  return {g.Scene().motion.right_to_left ? -p.x() : p.x(), p.y()};
 }
 
 // The true orientation of a tag marker at frame f: its x axis in the plane frame, as the
@@ -226,8 +226,10 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
     }
     for (int leg = 0; leg < SyntheticGait::kNumLegs; ++leg) {
       const LegTruth& l = truth.legs[leg];
-      const Eigen::Vector2d hip = ReportedSagittal(scene, l.hip_sagittal_m) * kMToMm;
-      const Eigen::Vector2d foot = ReportedSagittal(scene, l.foot_sagittal_m) * kMToMm;
+      const Eigen::Vector2d hip =
+          ReportedSagittal(renderer.Geometry(), l.hip_sagittal_m, truth.time_s) * kMToMm;
+      const Eigen::Vector2d foot =
+          ReportedSagittal(renderer.Geometry(), l.foot_sagittal_m, truth.time_s) * kMToMm;
       joint_rows.push_back({f, truth.time_s, scene.subject.legs[leg].name, l.q[0] * kRadToDeg,
                             l.q[1] * kRadToDeg, l.q[2] * kRadToDeg, hip.x(), hip.y(), foot.x(),
                             foot.y(), l.contact, 0.0});
@@ -280,12 +282,25 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
                              {"clearance_mm", posture.clearance_m * kMToMm}};
   for (const GaitEvent& e : renderer.Gait().Events(
            0.0, scene.motion.strides * scene.motion.gait.StrideDurationS() + 1e-9)) {
-    const Eigen::Vector2d foot = ReportedSagittal(scene, {e.foot_x_m, 0.0}) * kMToMm;
+    const Eigen::Vector2d foot =
+        ReportedSagittal(renderer.Geometry(), {e.foot_x_m, 0.0}, e.time_s) * kMToMm;
     truth["events"].push_back({{"leg", scene.subject.legs[e.leg].name},
                                {"type", e.touchdown ? "touchdown" : "liftoff"},
                                {"time_s", e.time_s},
                                {"foot_x_mm", foot.x()}});
   }
+  if (scene.motion.belt_speed_m_s > 0) {
+    truth["treadmill"] = {{"belt_speed_mm_s", scene.motion.belt_speed_m_s * kMToMm},
+                          {"definitions",
+                           "the belt carries the floor backward; the gait and its truth are "
+                           "relative to the belt (stride length = belt speed x stride time + "
+                           "hip drift)"}};
+    if (scene.motion.belt_change_s >= 0) {
+      truth["treadmill"]["belt_change_s"] = scene.motion.belt_change_s;
+      truth["treadmill"]["belt_speed_after_mm_s"] = scene.motion.belt_speed_after_m_s * kMToMm;
+    }
+  }
+  if (scene.motion.incline_rad != 0) truth["incline_deg"] = scene.motion.incline_rad * kRadToDeg;
   const double tracked = marker_rows.empty() ? 0.0 : double(visible) / marker_rows.size();
   truth["summary"] = TruthSummary(loaded, renderer, tracked);
   truth["summary"]["video"] = "video.mp4";

@@ -16,6 +16,48 @@
 namespace gaitkit {
 namespace {
 
+// The distal markers' common velocity along plane X (m/s) when it says treadmill: a backward
+// (here: either sign) common velocity of the feet faster than 50 mm/s that beats rest, with
+// the markers' net motion smaller than it. 0 otherwise.
+double TreadmillFootVelocity(const Subject& subject, const std::vector<MarkerRow>& rows,
+                             const std::vector<double>& time_s) {
+  const TreadmillOptions defaults;
+  std::map<std::string, int> distal_frame;
+  std::map<std::string, std::string> distal;
+  for (const MarkerSpec& m : subject.markers) {
+    if (m.frame > 0 && (!distal_frame.count(m.leg) || m.frame > distal_frame[m.leg]))
+      distal_frame[m.leg] = m.frame, distal[m.leg] = m.name;
+  }
+  const int n = static_cast<int>(time_s.size());
+  std::map<std::string, std::vector<double>> x;
+  double hip_first = 0, hip_last = 0;
+  int hip_first_frame = n, hip_last_frame = -1;
+  const int hip_frame = PlanarLegFrames::FromChain(subject.chain).hip;
+  std::map<std::string, int> frame_of;
+  for (const MarkerSpec& m : subject.markers) frame_of[m.name] = m.frame;
+  for (const auto& [leg, name] : distal) x[name].assign(n, std::nan(""));
+  for (const MarkerRow& r : rows) {
+    if (!r.visible || r.frame < 0 || r.frame >= n) continue;
+    if (x.count(r.marker)) x[r.marker][r.frame] = r.x_mm * kMmToM;
+    const auto f = frame_of.find(r.marker);
+    if (f != frame_of.end() && f->second <= hip_frame) {
+      if (r.frame < hip_first_frame) hip_first_frame = r.frame, hip_first = r.x_mm * kMmToM;
+      if (r.frame > hip_last_frame) hip_last_frame = r.frame, hip_last = r.x_mm * kMmToM;
+    }
+  }
+  std::vector<std::vector<double>> paths;
+  for (auto& [name, p] : x) paths.push_back(std::move(p));
+  const CommonVelocity c = FindCommonVelocity(time_s, paths, defaults.match_speed_m_s,
+                                              defaults.max_search_speed_m_s);
+  if (std::abs(c.velocity_m_s) < defaults.min_belt_speed_m_s) return 0;
+  if (hip_last_frame > hip_first_frame) {
+    const double hip_speed =
+        (hip_last - hip_first) / (time_s[hip_last_frame] - time_s[hip_first_frame]);
+    if (std::abs(hip_speed) >= 0.5 * std::abs(c.velocity_m_s)) return 0;
+  }
+  return c.velocity_m_s;
+}
+
 // The other leg's hip stands in for a hidden hip with this uncertainty (pelvic roll and yaw
 // move the two hips apart in the sagittal projection by about this much).
 constexpr double kOtherHipSigmaM = 1e-3;
@@ -90,8 +132,14 @@ TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
   }
   for (const auto& [name, s] : span) dx += s.second->x_mm - s.first->x_mm;
   out.right_to_left = dx < 0;
-  if (std::abs(dx) < 10)
+  // On a treadmill the markers barely move (or drift either way) while the belt carries the
+  // stance feet backward: the feet's common velocity then gives the direction (gait/treadmill.h).
+  const double belt_velocity = TreadmillFootVelocity(subject, rows, out.time_s);
+  if (belt_velocity != 0) {
+    out.right_to_left = belt_velocity > 0;
+  } else if (std::abs(dx) < 10) {
     out.warnings.push_back("the markers barely move along the plane; direction taken as right");
+  }
   const double sign = out.right_to_left ? -1.0 : 1.0;
 
   const int hip_frame = PlanarLegFrames::FromChain(subject.chain).hip;

@@ -1,17 +1,22 @@
 #include "gaitkit/pipeline/trial_run.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "gaitkit/camera/scale_plane.h"
 #include "gaitkit/gait/cycle_normalization.h"
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/pipeline/gait_tables.h"
 #include "gaitkit/pipeline/marker_source.h"
 #include "gaitkit/pipeline/overlay_video.h"
 #include "gaitkit/config/subject.h"
+#include "gaitkit/config/trial_config.h"
 #include "gaitkit/pipeline/track_run.h"
+#include "gaitkit/pipeline/treadmill_summary.h"
 #include "gaitkit/pipeline/trial_energy.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
@@ -53,7 +58,9 @@ RunResult RunTrial(const RunOptions& options) {
     outputs.push_back(options.out_dir / name);
   }
   if (from_video) outputs.push_back(options.out_dir / "track.json");
-  if (from_video && options.overlay) outputs.push_back(options.out_dir / "overlay.mp4");
+  // The overlay draws the fit on the video's own frames: not with a frame range (yet).
+  const bool overlay = from_video && options.overlay && !options.first_frame;
+  if (overlay) outputs.push_back(options.out_dir / "overlay.mp4");
   // Reading markers.csv from the output folder itself rewrites nothing there.
   std::error_code same_ec;
   const bool markers_in_place =
@@ -97,21 +104,56 @@ RunResult RunTrial(const RunOptions& options) {
     tracked_fraction = report.visible_fraction;
     warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
   }
+  if (options.first_frame) {
+    // The frame range: frames renumbered from 0, times kept.
+    std::vector<MarkerRow> kept;
+    int frames_in = 0;
+    for (MarkerRow r : rows) {
+      frames_in = std::max(frames_in, r.frame + 1);
+      if (r.frame < *options.first_frame || r.frame > *options.last_frame) continue;
+      r.frame -= *options.first_frame;
+      kept.push_back(std::move(r));
+    }
+    gaitkit::Check(!kept.empty(), "frames: the range [" + std::to_string(*options.first_frame) +
+                                      ", " + std::to_string(*options.last_frame) +
+                                      "] holds no frame of the trial (it has " +
+                                      std::to_string(frames_in) + ")");
+    rows = std::move(kept);
+  }
   lap(from_video ? "track" : "import");
   TrialFit fit = FitTrial(subject, rows, subject.fit);
   lap("fit");
   warnings.insert(warnings.end(), fit.warnings.begin(), fit.warnings.end());
 
   GaitInput gait_input;
-  const GaitAnalysis gait = AnalyseTrialGait(subject, rows, &fit, &gait_input);
+  TreadmillEstimate belt;
+  const GaitAnalysis gait =
+      AnalyseTrialGait(subject, rows, &fit, &gait_input, options.treadmill, &belt);
   warnings.insert(warnings.end(), gait.warnings.begin(), gait.warnings.end());
+  // A stated incline: the levelled frame is the ramp's; the energy model takes true vertical.
+  std::vector<Eigen::Vector2d> energy_hip_m = gait.hip_m;
+  if (options.incline_deg) {
+    const double incline = *options.incline_deg * kDegToRad;
+    const double tilt = gait.floor.TiltRad();
+    if (!gait.floor.determined || std::abs(tilt - incline) > 1.0 * kDegToRad) {
+      char w[240];
+      std::snprintf(w, sizeof w,
+                    "incline: the floor line's fitted tilt is %.2f deg%s, the trial file states "
+                    "%.2f deg (more than 1 deg apart: a wrong incline or plane calibration?)",
+                    tilt * kRadToDeg, gait.floor.determined ? "" : " (undetermined)",
+                    *options.incline_deg);
+      warnings.push_back(w);
+    }
+    const Eigen::Rotation2Dd to_vertical(incline);
+    for (Eigen::Vector2d& p : energy_hip_m) p = to_vertical * p;
+  }
 
   lap("gait");
   std::vector<StrideWindow> windows;
   for (const Stride& s : gait.strides) windows.push_back({s.touchdown_s, s.next_touchdown_s});
   const double contact_time =
       std::isfinite(gait.summary.stance_s.mean) ? gait.summary.stance_s.mean : 0.0;
-  const TrialEnergy energy = ComputeTrialEnergy(subject, fit, gait.hip_m, windows, contact_time);
+  const TrialEnergy energy = ComputeTrialEnergy(subject, fit, energy_hip_m, windows, contact_time);
   warnings.insert(warnings.end(), energy.warnings.begin(), energy.warnings.end());
 
   lap("energy");
@@ -151,6 +193,30 @@ RunResult RunTrial(const RunOptions& options) {
   const nlohmann::json gait_json =
       GaitSummaryJson(gait, MakeTable1Row(gait.summary, subject.mass_kg));
   s["gait"] = gait_json["gait"];
+  s["treadmill"] = TreadmillJson(belt);
+  if (belt.treadmill) {
+    s["gait"]["definitions"] =
+        s["gait"]["definitions"].get<std::string>() + kTreadmillGaitDefinitions;
+  }
+  if (options.incline_deg) {
+    s["incline"] = {
+        {"stated_deg", *options.incline_deg},
+        {"fitted_tilt_deg", gait.floor.TiltRad() * kRadToDeg},
+        {"definitions",
+         "strides and lengths are along the levelled floor (the ramp); the energy model's hip "
+         "path is the levelled one turned back by the stated incline, so gravity is true "
+         "vertical; a warning when the fitted tilt is more than 1 deg from the stated one"}};
+  }
+  if (!options.trial.is_null()) s["trial"] = options.trial;
+  if (plane) {
+    s["calibration"] = {{"method", IsScaleOnly(*plane) ? "scale_only" : "board"},
+                        {"plane", plane->board_spec}};
+    if (IsScaleOnly(*plane)) {
+      s["calibration"]["uncorrected"] = ScaleOnlyLimitations(*plane);
+      warnings.push_back(ScaleOnlyLimitations(*plane));
+      s["quality"]["warnings"] = warnings;
+    }
+  }
   for (std::size_t l = 0; l < fit.legs.size(); ++l) {
     double kmin = 1e9, kmax = -1e9, amin = 1e9, amax = -1e9;
     for (const Eigen::Vector3d& q : fit.legs[l].q) {
@@ -161,6 +227,10 @@ RunResult RunTrial(const RunOptions& options) {
                                         {"ankle", {{"min", amin}, {"max", amax}}}};
   }
   s["energy"] = EnergyJson(energy);
+  if (belt.treadmill) {
+    s["energy"]["definitions"] =
+        s["energy"]["definitions"].get<std::string>() + kTreadmillEnergyDefinitions;
+  }
   s["table1"] = gait_json["table1"];
   s["quality"] = {
       {"tracked_fraction", tracked_fraction},
@@ -200,13 +270,58 @@ RunResult RunTrial(const RunOptions& options) {
   write("energy.csv", EnergyCsv(subject, fit, energy));
   write("summary.json", s.dump(2) + "\n");
   lap("write");
-  if (from_video && options.overlay) {
+  if (overlay) {
     WriteOverlayVideo(subject, *plane, fit, rows, options.video, options.out_dir / "overlay.mp4",
-                      options.force);
+                      options.force, &belt);
     result.files.push_back((options.out_dir / "overlay.mp4").string());
     lap("overlay");
   }
   return result;
+}
+
+RunOptions WithTrialFile(const fs::path& trial_yaml, const RunOptions& cli,
+                         bool cli_treadmill) {
+  const TrialConfig trial = LoadTrialConfig(trial_yaml);
+  RunOptions o = cli;
+  auto pick = [](const fs::path& from_cli, const fs::path& from_trial) {
+    return from_cli.empty() ? from_trial : from_cli;
+  };
+  o.subject = pick(cli.subject, trial.subject);
+  o.camera = pick(cli.camera, trial.camera);
+  o.plane = pick(cli.plane, trial.plane);
+  // One source of points: a video or markers on the command line replaces the trial's.
+  if (cli.video.empty() && cli.markers.empty()) o.video = trial.video, o.markers = trial.markers;
+  o.mapping = pick(cli.mapping, trial.mapping);
+  if (!cli.fps) o.fps = trial.fps;
+  if (!cli_treadmill) o.treadmill = trial.treadmill;
+  if (!cli.incline_deg) o.incline_deg = trial.incline_deg;
+  if (!cli.first_frame) o.first_frame = trial.first_frame, o.last_frame = trial.last_frame;
+  gaitkit::Check(!o.subject.empty(), trial_yaml.string() +
+                                         ": subject: missing (give it in the trial file or "
+                                         "with --subject)");
+  o.trial = {{"file", trial_yaml.string()},
+             {"contents", trial.text},
+             {"notes", trial.notes},
+             {"resolved",
+              {{"subject", o.subject.string()},
+               {"camera", o.camera.string()},
+               {"plane", o.plane.string()},
+               {"video", o.video.string()},
+               {"markers", o.markers.string()},
+               {"fps", o.fps ? nlohmann::json(*o.fps) : nlohmann::json()},
+               {"treadmill", o.treadmill.mode == TreadmillMode::kAuto   ? nlohmann::json("auto")
+                             : o.treadmill.mode == TreadmillMode::kNone ? nlohmann::json("none")
+                                                                        : nlohmann::json(
+                                                                              {{"belt_speed_mm_s",
+                                                                                o.treadmill.given_belt_speed_m_s *
+                                                                                    kMToMm}})},
+               {"incline_deg", o.incline_deg ? nlohmann::json(*o.incline_deg) : nlohmann::json()},
+               {"frames", o.first_frame ? nlohmann::json({*o.first_frame, *o.last_frame})
+                                        : nlohmann::json()}}},
+             {"definitions",
+              "the trial file as read; command-line options override it; resolved: what was "
+              "used"}};
+  return o;
 }
 
 std::string SummaryText(const nlohmann::json& s) {
@@ -258,6 +373,15 @@ std::string SummaryText(const nlohmann::json& s) {
                 num(e, "mean_kinetic_energy_mj"), num(e, "mechanical_power_mw"),
                 num(e, "contact_time_s"), num(e, "metabolic_power_w"), num(e, "efficiency"));
   out << line;
+  if (s.contains("treadmill") && s["treadmill"].value("treadmill", false)) {
+    const nlohmann::json& b = s["treadmill"];
+    std::snprintf(line, sizeof line,
+                  "treadmill (%s): belt %.1f mm/s (measured %.1f ± %.1f mm/s), velocity relative "
+                  "to the belt\n",
+                  b.value("mode", "?").c_str(), num(b, "belt_speed_mm_s"),
+                  num(b, "measured_belt_speed_mm_s"), num(b, "measured_belt_speed_sd_mm_s"));
+    out << line;
+  }
   for (const auto& w : s["quality"]["warnings"]) out << "warning: " << w.get<std::string>() << "\n";
   return out.str();
 }

@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "gaitkit/gait/treadmill.h"
+
 namespace gaitkit {
 
 struct RunOptions {
@@ -26,6 +28,10 @@ struct RunOptions {
   std::filesystem::path out_dir;
   bool force = false;
   bool overlay = true;  // write overlay.mp4 when a video is given
+  TreadmillOptions treadmill;         // auto-detected unless stated (trial file)
+  std::optional<double> incline_deg;  // a ramp or tilted belt, rising along travel (trial file)
+  nlohmann::json trial;               // the trial file's contents, recorded in summary.json
+  std::optional<int> first_frame, last_frame;  // the frame range to use (inclusive)
   void Check() const;   // exactly one of video / markers; a video needs camera and plane
 };
 
@@ -38,6 +44,13 @@ struct RunResult {
 };
 
 RunResult RunTrial(const RunOptions& options);
+
+// The options of a trial file (config/trial_config.h) with the command line's on top: every
+// path, the fps, the treadmill and the incline given on the command line (non-empty in
+// `command_line`; `command_line_treadmill` true when it states the treadmill) win. The trial
+// file's contents go into `trial` for summary.json.
+RunOptions WithTrialFile(const std::filesystem::path& trial_yaml, const RunOptions& command_line,
+                         bool command_line_treadmill);
 
 // The short console summary, shaped like the paper's Table 1 plus the lengths and energy.
 std::string SummaryText(const nlohmann::json& summary);

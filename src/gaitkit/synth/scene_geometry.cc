@@ -18,8 +18,13 @@ int SceneGeometry::LegIndex(const std::string& name) const {
 }
 
 Eigen::Vector3d SceneGeometry::SagittalToPlane(const Eigen::Vector2d& p, double z_m) const {
-  const double x = scene_.motion.right_to_left ? -p.x() : p.x();
-  return {scene_.motion.start_x_m + x, p.y(), z_m};
+  const Eigen::Vector2d r = Eigen::Rotation2Dd(scene_.motion.incline_rad) * p;
+  const double x = scene_.motion.right_to_left ? -r.x() : r.x();
+  return {scene_.motion.start_x_m + x, r.y(), z_m};
+}
+
+Eigen::Vector2d SceneGeometry::OnBelt(const Eigen::Vector2d& p_gait, double t) const {
+  return p_gait - Eigen::Vector2d(scene_.motion.BeltDisplacementM(t), 0);
 }
 
 std::vector<Eigen::Isometry3d> SceneGeometry::LegFrames(int leg, double t) const {
@@ -30,17 +35,18 @@ Eigen::Vector3d SceneGeometry::PointInPlane(int leg, const std::vector<Eigen::Is
                                             int frame, const Eigen::Vector2d& in_frame,
                                             double t) const {
   const Eigen::Vector3d in_base = frames[frame] * Eigen::Vector3d(in_frame.x(), in_frame.y(), 0);
-  return SagittalToPlane(gait_.HipAt(t) + in_base.head<2>(), LegZ(leg));
+  return SagittalToPlane(OnBelt(gait_.HipAt(t) + in_base.head<2>(), t), LegZ(leg));
 }
 
 Eigen::Vector3d SceneGeometry::BodyPointInPlane(const Eigen::Vector2d& in_trunk, double z_m,
                                                 double t) const {
-  return SagittalToPlane(gait_.HipAt(t) + in_trunk, z_m);
+  return SagittalToPlane(OnBelt(gait_.HipAt(t) + in_trunk, t), z_m);
 }
 
 Eigen::Vector3d SceneGeometry::FrameAxisInPlane(const std::vector<Eigen::Isometry3d>& frames,
                                                 int frame) const {
-  const Eigen::Vector3d axis = frames[frame].linear().col(0);
+  const Eigen::Vector2d axis =
+      Eigen::Rotation2Dd(scene_.motion.incline_rad) * frames[frame].linear().col(0).head<2>();
   return {scene_.motion.right_to_left ? -axis.x() : axis.x(), axis.y(), 0};
 }
 

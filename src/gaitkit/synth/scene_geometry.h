@@ -34,7 +34,10 @@ class SceneGeometry {
   const SynthScene& Scene() const { return scene_; }
   const SyntheticGait& Gait() const { return gait_; }
   // Sagittal (X along travel, Y up) → plane (X right, Y up), at the leg's lateral depth z.
+  // A ramp turns the gait's frame by the incline first.
   Eigen::Vector3d SagittalToPlane(const Eigen::Vector2d& p, double z_m) const;
+  // A point of the gait's frame at time t carried back by the treadmill's belt.
+  Eigen::Vector2d OnBelt(const Eigen::Vector2d& p_gait, double t) const;
   // The chain's frames of leg k at time t (base_from_frame, from the gait's joint angles).
   std::vector<Eigen::Isometry3d> LegFrames(int leg, double t) const;
   // A point given in frame f of leg k's chain (x along the segment, y across it) at time t,

@@ -32,6 +32,20 @@ struct SceneMotion {
   int strides = 3;             // the clip lasts this many stride durations
   bool right_to_left = false;  // direction of travel in the image
   double start_x_m = 0;        // hip X in the plane frame at t = 0
+  // A treadmill: the belt carries everything standing on it backward (−X of the gait's
+  // frame) at belt_speed_m_s, stepping to belt_speed_after_m_s at belt_change_s (< 0: never).
+  // The gait is relative to the belt, so its truth is the belt-relative stride.
+  double belt_speed_m_s = 0;
+  double belt_change_s = -1;
+  double belt_speed_after_m_s = 0;
+  // A ramp (or tilted belt): the gait's floor rises along travel at this angle to the plane's
+  // X axis, turned about the gait frame's origin.
+  double incline_rad = 0;
+  // The belt's displacement since t = 0 (m, backward).
+  double BeltDisplacementM(double t) const {
+    if (belt_change_s < 0 || t <= belt_change_s) return belt_speed_m_s * t;
+    return belt_speed_m_s * belt_change_s + belt_speed_after_m_s * (t - belt_change_s);
+  }
 };
 
 struct SceneCamera {
