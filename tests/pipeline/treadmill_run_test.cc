@@ -1,8 +1,8 @@
 // Issue 13 end to end on rendered scenes: treadmill trials at two belt speeds and one whose
 // belt speeds up by 5 % mid-trial, a 5° ramp beside the same walk on the level, a
 // scale-only plane beside the full calibration, and the trial file. Each scene is rendered
-// (synth), its truth markers get 0.3 mm of noise (the tracker's error on these scenes is
-// 0.2-0.5 mm) and go through `gaitkit run`'s library call from the markers; the numbers are
+// (synth), its truth markers get 0.15 mm of noise (the tracker finds the bundled samples'
+// markers within 0.3 px RMS, 0.12 mm at their 0.4 mm/px) and go through `gaitkit run`'s library call from the markers; the numbers are
 // compared with the scene's truth (truth.json) at the issue's tolerances: stride length,
 // frequency and velocity within 1 %, duty factor within 0.02, belt speed within 0.5 %.
 
@@ -32,6 +32,12 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
+// Overground the dove crosses 1.1 m in 6 strides: a camera 1.4 m away, facing the plane
+// squarely (the truth markers need only be in the image; nothing is tracked).
+const char* const kWideCamera =
+    "{width_px: 320, height_px: 180, fps: 60, fx: 300, fy: 300, cx: 160, cy: 90, distortion: "
+    "[0, 0, 0, 0, 0], position_mm: [0, 80, 1400], look_at_mm: [0, 80, 0]}";
+
 std::string DovePath() { return (fs::path(GAITKIT_SOURCE_DIR) / "pipelines" / "dove.yaml").string(); }
 
 // A small dove scene (320×180 at 60 fps, 6 slow strides: 2.6 s). `gait_extra` adds keys to
@@ -49,7 +55,7 @@ fs::path RenderScene(const fs::path& dir, const std::string& name, const std::st
                        << "\n  posture: {hip_height_mm: 100}\n"
                        << gait_extra << "camera: " << camera << "\n"
                        << "imaging: {seed: 4, noise_sd: 1, blur_subframes: 1, supersample: 2}\n"
-                          "calibration: {board: checkerboard:7x5:20, views: 1, "
+                          "calibration: {board: checkerboard:7x5:20, views: 3, "
                           "plane_board_corner0_mm: [-60, 130]}\n";
   const fs::path out = dir / name;
   RunSynth(LoadScene(scene), {out, false});
@@ -64,7 +70,7 @@ nlohmann::json ReadJson(const fs::path& path) {
 // The truth markers with noise, as a markers.csv the run reads.
 fs::path NoisyMarkers(const fs::path& out, unsigned seed) {
   std::vector<MarkerRow> rows = ReadMarkersCsv(out / "truth_markers.csv");
-  testing::AddPositionNoise(0.3, seed, &rows);
+  testing::AddPositionNoise(0.15, seed, &rows);
   const fs::path file = out / "noisy_markers.csv";
   std::ofstream(file) << MarkersCsv(rows);
   return file;
@@ -105,11 +111,12 @@ TEST(TreadmillRunTest, RenderedTreadmillsAtTwoBeltSpeedsAndABeltChange) {
     double speed_mm_s, after_mm_s;
   };
   // 414 mm/s: the dove's slow walk, it stays in place; 480 mm/s: it drifts back 66 mm/s
-  // (walking left, so the direction must come from the belt); 480 → 504 at 1.3 s (+5 %).
+  // (walking left, so the direction must come from the belt); 480 → 504 at 1.6 s (+5 %; the
+  // trial's median is then the first speed).
   const std::vector<Case> cases = {
       {"belt414", "{belt_speed_mm_s: 413.6}", "right", "0", 413.6, 413.6},
       {"belt480", "{belt_speed_mm_s: 480}", "left", "-90", 480, 480},
-      {"belt_change", "{belt_speed_mm_s: 480, change_at_s: 1.3, speed_after_mm_s: 504}", "right",
+      {"belt_change", "{belt_speed_mm_s: 480, change_at_s: 1.6, speed_after_mm_s: 504}", "right",
        "90", 480, 504}};
   for (const Case& c : cases) {
     const fs::path out = RenderScene(dir, c.name, "  treadmill: " + c.treadmill + "\n",
@@ -120,11 +127,16 @@ TEST(TreadmillRunTest, RenderedTreadmillsAtTwoBeltSpeedsAndABeltChange) {
     const nlohmann::json& b = s["treadmill"];
     ASSERT_TRUE(b["treadmill"].get<bool>()) << c.name << ": " << b["decision"];
     ExpectGaitAsTruth(s, truth, c.name);
-    const double median_truth = c.speed_mm_s;  // the change falls after half the clip
-    EXPECT_NEAR(Num(b["belt_speed_mm_s"]), median_truth, 0.005 * median_truth) << c.name;
+    const double median_truth = c.speed_mm_s;
+    if (c.after_mm_s == c.speed_mm_s) {
+      EXPECT_NEAR(Num(b["belt_speed_mm_s"]), median_truth, 0.005 * median_truth) << c.name;
+    }
     const bool warned = s["quality"]["warnings"].dump().find("varies by") != std::string::npos;
     EXPECT_EQ(warned, c.after_mm_s != c.speed_mm_s) << c.name << ": " << s["quality"]["warnings"];
     if (c.after_mm_s != c.speed_mm_s) {
+      // A changing belt has no one speed: the windows before and after the change have.
+      // A 1 s window's median of ~70 stance samples scattered 8 mm/s: 1.2 mm/s (0.25 %).
+      EXPECT_NEAR(Num(b["window_min_mm_s"]), c.speed_mm_s, 0.005 * c.speed_mm_s);
       EXPECT_NEAR(Num(b["window_max_mm_s"]), c.after_mm_s, 0.005 * c.after_mm_s);
     }
     EXPECT_THAT(s["gait"]["definitions"].get<std::string>(), HasSubstr("belt speed x stride"));
@@ -139,7 +151,7 @@ TEST(TreadmillRunTest, RenderedTreadmillsAtTwoBeltSpeedsAndABeltChange) {
 
 TEST(TreadmillRunTest, OvergroundSceneIsNotATreadmill) {
   const fs::path dir = testing::TempDir("treadmill_ground");
-  const fs::path out = RenderScene(dir, "ground", "", "right", "-200");
+  const fs::path out = RenderScene(dir, "ground", "", "right", "-550", kWideCamera);
   const nlohmann::json truth = ReadJson(out / "truth.json");
   const fs::path markers = NoisyMarkers(out, 32);
   const nlohmann::json s = RunMarkers(markers, dir / "run");
@@ -155,8 +167,8 @@ TEST(TreadmillRunTest, OvergroundSceneIsNotATreadmill) {
 
 TEST(TreadmillRunTest, RampAtFiveDegreesMatchesTheLevelWalkAndUsesTrueVertical) {
   const fs::path dir = testing::TempDir("treadmill_ramp");
-  const fs::path level = RenderScene(dir, "level", "", "right", "-200");
-  const fs::path ramp = RenderScene(dir, "ramp", "  incline_deg: 5\n", "right", "-200");
+  const fs::path level = RenderScene(dir, "level", "", "right", "-550", kWideCamera);
+  const fs::path ramp = RenderScene(dir, "ramp", "  incline_deg: 5\n", "right", "-550", kWideCamera);
   const nlohmann::json truth = ReadJson(level / "truth.json");
   const nlohmann::json l = RunMarkers(NoisyMarkers(level, 33), dir / "level_run");
   RunOptions stated;
@@ -167,7 +179,8 @@ TEST(TreadmillRunTest, RampAtFiveDegreesMatchesTheLevelWalkAndUsesTrueVertical) 
   EXPECT_EQ(r["quality"]["warnings"].dump().find("incline"), std::string::npos)
       << r["quality"]["warnings"];
   // The same strides and joint angles relative to the ramp as on the level (the knee and
-  // ankle are relative angles: the fit's noise, 1°).
+  // ankle are relative angles, the same in both truths; each fit is within 1° of its truth,
+  // so the two within 2°).
   for (const char* key : {"stride_length_mm", "stride_frequency_hz", "duty_factor"}) {
     const double level_value = Num(l["gait"][key]);
     EXPECT_NEAR(Num(r["gait"][key]), level_value, 0.01 * std::abs(level_value) + 0.005) << key;
@@ -176,18 +189,20 @@ TEST(TreadmillRunTest, RampAtFiveDegreesMatchesTheLevelWalkAndUsesTrueVertical) 
     for (const char* joint : {"knee", "ankle"}) {
       for (const char* end : {"min", "max"}) {
         EXPECT_NEAR(Num(r["angles_deg"][leg][joint][end]), Num(l["angles_deg"][leg][joint][end]),
-                    1.0)
+                    2.0)
             << leg << " " << joint << " " << end;
       }
     }
   }
-  // True vertical: climbing 414 mm/s × sin 5° lifts the 310 g bird's weight at
-  // m g v sin θ = 110 mW, work the levelled (ramp) frame would not see. The positive work
-  // per stride then grows by at least most of it (the walk's own ups and downs overlap it).
+  // True vertical: climbing at 414 mm/s × sin 5° lifts the 310 g bird's weight at
+  // m g v sin θ = 110 mW, work the levelled (ramp) frame would not see. Adding a steady rise c
+  // to every frame's energy change d adds Σ max(0, d + c) − Σ max(0, d) to the positive work:
+  // at most the whole climb, and about half of it or more when the walk's own changes are
+  // symmetric about zero.
   const double climb_mw = 0.310 * 9.81 * 0.4136 * std::sin(5 * M_PI / 180) * 1000;
   const double extra = Num(r["energy"]["mechanical_power_mw"]) - Num(l["energy"]["mechanical_power_mw"]);
-  EXPECT_GT(extra, 0.5 * climb_mw);
-  EXPECT_LT(extra, 1.5 * climb_mw);
+  EXPECT_GT(extra, 0.4 * climb_mw);
+  EXPECT_LT(extra, 1.05 * climb_mw);
   std::printf("ramp: tilt %.2f deg; mechanical power %.1f mW vs level %.1f (climb %.1f mW)\n",
               Num(r["gait"]["floor"]["tilt_deg"]), Num(r["energy"]["mechanical_power_mw"]),
               Num(l["energy"]["mechanical_power_mw"]), climb_mw);
@@ -196,11 +211,14 @@ TEST(TreadmillRunTest, RampAtFiveDegreesMatchesTheLevelWalkAndUsesTrueVertical) 
   wrong.incline_deg = 0;
   const nlohmann::json w = RunMarkers(NoisyMarkers(ramp, 33), dir / "ramp_wrong", wrong);
   EXPECT_NE(w["quality"]["warnings"].dump().find("incline"), std::string::npos);
+  // Stated as level, the energy is taken in the levelled (ramp) frame: no climbing work.
+  EXPECT_LT(Num(w["energy"]["mechanical_power_mw"]) - Num(l["energy"]["mechanical_power_mw"]),
+            0.25 * climb_mw);
 }
 
 TEST(TreadmillRunTest, ScaleOnlyPlaneGivesTheFullCalibrationsStrides) {
   const fs::path dir = testing::TempDir("treadmill_scale");
-  const fs::path out = RenderScene(dir, "square", "", "right", "-200");
+  const fs::path out = RenderScene(dir, "square", "", "right", "-550", kWideCamera);
   const nlohmann::json truth = ReadJson(out / "truth.json");
   const WalkingPlane full = TruthWalkingPlane(truth);
   // A 200 mm scale bar lying in the plane, as a user would click it on the video.
