@@ -83,6 +83,11 @@ gaitkit_add_test(run_cli_test
   DEPS gaitkit::util nlohmann_json::nlohmann_json)
 target_compile_definitions(run_cli_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
 add_dependencies(run_cli_test gaitkit)
+gaitkit_add_test(treadmill_cli_test
+  SOURCES cli/treadmill_cli_test.cc
+  DEPS gaitkit::util)
+target_compile_definitions(treadmill_cli_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
+add_dependencies(treadmill_cli_test gaitkit)
 gaitkit_add_test(tag_track_test
   SOURCES track/tag_marker_tracker_test.cc pipeline/track_tags_test.cc
   DEPS gaitkit::track gaitkit::pipeline nlohmann_json::nlohmann_json)

@@ -102,9 +102,15 @@ int RunScalePlane(const Args& a) {
     std::cerr << "gaitkit calibrate plane: --scale takes no --board or --floor-points\n";
     return kExitBadUsage;
   }
-  const ScaleBar bar = ParseScaleBar(a.scale);
+  ScaleBar bar;
   std::optional<Eigen::Vector2d> origin;
-  if (!a.origin.empty()) origin = ParsePixel(a.origin, "--origin");
+  try {  // a malformed option value is bad usage
+    bar = ParseScaleBar(a.scale);
+    if (!a.origin.empty()) origin = ParsePixel(a.origin, "--origin");
+  } catch (const Error& e) {
+    std::cerr << "gaitkit calibrate plane: " << e.what() << "\n";
+    return kExitBadUsage;
+  }
   CheckOutput(a.out, a.force);
   CameraModel camera;
   std::string camera_out;
