@@ -85,7 +85,7 @@ target_compile_definitions(run_cli_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:ga
 add_dependencies(run_cli_test gaitkit)
 gaitkit_add_test(treadmill_cli_test
   SOURCES cli/treadmill_cli_test.cc
-  DEPS gaitkit::util)
+  DEPS gaitkit::util nlohmann_json::nlohmann_json)
 target_compile_definitions(treadmill_cli_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
 add_dependencies(treadmill_cli_test gaitkit)
 gaitkit_add_test(tag_track_test

@@ -9,8 +9,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "camera/temp_dir.h"
 #include "cli/run_gaitkit.h"
+#include "gaitkit/source_paths.h"
 
 namespace gaitkit {
 namespace {
@@ -53,6 +56,31 @@ TEST(TreadmillCliTest, CalibratePlaneFromAScaleBar) {
   EXPECT_EQ(bad.code, 2) << bad.out;
   EXPECT_THAT(bad.out, HasSubstr("U1,V1,U2,V2:DIST_MM"));
   EXPECT_FALSE(fs::exists(dir / "p2.yaml"));
+}
+
+// The bundled treadmill sample's truth markers through a trial file with a frame range:
+// frames 60-299 (4 s, 9.6 strides), the treadmill left to the detector. The truth: 200 mm at
+// 2.4 Hz relative to the 480 mm/s belt; the tolerances are the (1 %, 0.5 %).
+TEST(TreadmillCliTest, TrialFileWithAFrameRangeOnTheTreadmillSample) {
+  const fs::path dir = testing::TempDir("treadmill_cli_range");
+  const fs::path root(GAITKIT_SOURCE_DIR);
+  std::ofstream(dir / "trial.yaml")
+      << "subject: " << (root / "pipelines/dove.yaml").string() << "\nmarkers: "
+      << (root / "sample_videos/dove_treadmill/truth_markers.csv").string()
+      << "\ntreadmill: auto\nframes: [60, 299]\nnotes: a range\n";
+  const auto r = Gaitkit("run --trial " + (dir / "trial.yaml").string() + " -o " +
+                         (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["frames"], 240);
+  EXPECT_TRUE(s["treadmill"]["treadmill"].get<bool>()) << s["treadmill"]["decision"];
+  EXPECT_NEAR(s["treadmill"]["belt_speed_mm_s"].get<double>(), 480, 0.005 * 480);
+  EXPECT_NEAR(s["gait"]["stride_length_mm"].get<double>(), 200, 2.0);
+  EXPECT_NEAR(s["gait"]["stride_frequency_hz"].get<double>(), 2.4, 0.024);
+  EXPECT_NEAR(s["gait"]["velocity_mm_s"].get<double>(), 480, 4.8);
+  EXPECT_EQ(s["trial"]["notes"], "a range");
+  EXPECT_EQ(s["trial"]["resolved"]["frames"], nlohmann::json({60, 299}));
 }
 
 }  // namespace
