@@ -25,6 +25,7 @@ gaitkit_add_test(gait_test
           gait/cycle_normalization_test.cc gait/floor_line_test.cc
           gait/robust_gait_test.cc
           gait/swing_profile_test.cc
+          gait/treadmill_test.cc
   DEPS gaitkit::gait nlohmann_json::nlohmann_json)
 gaitkit_add_test(pipeline_test
   SOURCES
@@ -39,6 +40,9 @@ gaitkit_add_test(pipeline_test
     pipeline/track_run_test.cc
     pipeline/trial_energy_test.cc
     pipeline/trial_fit_test.cc
+  DEPS gaitkit::pipeline gaitkit::fit nlohmann_json::nlohmann_json)
+gaitkit_add_test(treadmill_run_test
+  SOURCES pipeline/treadmill_run_test.cc
   DEPS gaitkit::pipeline gaitkit::fit nlohmann_json::nlohmann_json)
 gaitkit_add_test(ostrich_test
   SOURCES pipeline/opensim_motion_test.cc pipeline/ostrich_test.cc
@@ -86,6 +90,11 @@ gaitkit_add_test(run_cli_test
   DEPS gaitkit::util nlohmann_json::nlohmann_json)
 target_compile_definitions(run_cli_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
 add_dependencies(run_cli_test gaitkit)
+gaitkit_add_test(treadmill_cli_test
+  SOURCES cli/treadmill_cli_test.cc
+  DEPS gaitkit::util nlohmann_json::nlohmann_json)
+target_compile_definitions(treadmill_cli_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")
+add_dependencies(treadmill_cli_test gaitkit)
 gaitkit_add_test(tag_track_test
   SOURCES track/tag_marker_tracker_test.cc pipeline/track_tags_test.cc
   DEPS gaitkit::track gaitkit::pipeline nlohmann_json::nlohmann_json)

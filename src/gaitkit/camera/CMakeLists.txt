@@ -3,4 +3,5 @@ gaitkit_add_library(camera
           board_target.cc intrinsic_calibration.cc view_selection.cc camera_file.cc
           walking_plane.cc
           camera_and_plane.cc
+          scale_plane.cc
   DEPS gaitkit::util Eigen3::Eigen ${OpenCV_LIBS} apriltag::apriltag)

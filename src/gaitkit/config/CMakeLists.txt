@@ -4,5 +4,6 @@ gaitkit_add_library(config
     scene_config.cc
     stage_models.cc
     subject.cc
+    trial_config.cc
   DEPS gaitkit::camera gaitkit::fit gaitkit::gait gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
        yaml-cpp)

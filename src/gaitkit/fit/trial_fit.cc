@@ -77,8 +77,15 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
   }
   for (const auto& [name, s] : span) dx += s.second->x_mm - s.first->x_mm;
   out.right_to_left = dx < 0;
-  if (std::abs(dx) < 10)
+  // On a treadmill the markers barely move (or drift either way) while the belt carries the
+  // stance feet backward: the feet's common velocity (the model's, from gait/treadmill.h) then
+  // gives the direction.
+  const double belt_velocity = model.belt_velocity_m_s;
+  if (belt_velocity != 0) {
+    out.right_to_left = belt_velocity > 0;
+  } else if (std::abs(dx) < 10) {
     out.warnings.push_back("the markers barely move along the plane; direction taken as right");
+  }
   const double sign = out.right_to_left ? -1.0 : 1.0;
 
   const int hip_frame = PlanarLegFrames::FromChain(model.chain).hip;

@@ -28,6 +28,9 @@ struct TrialFitModel {
   std::vector<LegSpec> legs;
   std::vector<MarkerSpec> markers;
   std::array<std::string, 3> link_names;  // the three fitted links, proximal to distal
+  // On a treadmill, the feet's common velocity along plane X (m/s; gait/treadmill.h's
+  // MarkerBeltVelocity), else 0: it gives the direction of travel when the markers barely move.
+  double belt_velocity_m_s = 0;
 };
 
 struct TrialFit {

@@ -5,4 +5,5 @@ gaitkit_add_library(gait
           phase_merge.cc
           stride_plausibility.cc
           event_table.cc
+          treadmill.cc
   DEPS gaitkit::fit gaitkit::track gaitkit::util)

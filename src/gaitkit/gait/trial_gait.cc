@@ -39,13 +39,18 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
 GaitAnalysis AnalyseTrialGait(const std::vector<MarkerSpec>& markers,
                               const ContactOptions& contact, const FloorLineOptions& floor,
                               const std::vector<MarkerRow>& rows, const TrialFit& fit,
-                              GaitInput* input) {
+                              GaitInput* input, const TreadmillOptions& treadmill,
+                              TreadmillEstimate* treadmill_out) {
   GaitOptions options;
   options.contact = contact;
   options.floor = floor;
   GaitInput built = GaitInputFromFit(markers, fit, &rows);
+  TreadmillEstimate belt = EstimateTreadmill(built, treadmill);
+  built = ToBeltFrame(built, belt);
   GaitAnalysis gait = AnalyseGait(built, options);
+  gait.warnings.insert(gait.warnings.begin(), belt.warnings.begin(), belt.warnings.end());
   if (input) *input = std::move(built);
+  if (treadmill_out) *treadmill_out = std::move(belt);
   return gait;
 }
 

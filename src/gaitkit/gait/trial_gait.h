@@ -9,6 +9,7 @@
 #include "gaitkit/fit/trial_fit.h"
 #include "gaitkit/gait/contact_detection.h"
 #include "gaitkit/gait/stride_analysis.h"
+#include "gaitkit/gait/treadmill.h"
 #include "gaitkit/geometry/marker_set.h"
 #include "gaitkit/track/marker_row.h"
 
@@ -24,10 +25,14 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
 // once on the levelled foot paths (GaitAnalysis::legs[l].contacts), are the ones every output
 // shows: joints.csv's `contact`, the overlay's phases, the strides. The fit is not changed.
 // `input`, when given, receives the gait input built from the fit (for NormaliseCycles).
+// On a treadmill (gait/treadmill.h: detected, or stated in `treadmill`) the paths go to the
+// belt frame first, so stance is the foot moving with the belt; `treadmill_out` receives the
+// estimate.
 GaitAnalysis AnalyseTrialGait(const std::vector<MarkerSpec>& markers,
                               const ContactOptions& contact, const FloorLineOptions& floor,
                               const std::vector<MarkerRow>& rows, const TrialFit& fit,
-                              GaitInput* input = nullptr);
+                              GaitInput* input = nullptr, const TreadmillOptions& treadmill = {},
+                              TreadmillEstimate* treadmill_out = nullptr);
 // Each leg's contacts of a gait analysis, in the fit's leg order (for TrialJointRows).
 std::vector<ContactEvents> GaitContacts(const GaitAnalysis& analysis);
 

@@ -5,6 +5,7 @@ gaitkit_add_library(pipeline
     stage_runs.cc
     synth_run.cc
     track_run.cc
+    treadmill_summary.cc
     trial_energy.cc
     trial_run.cc
     trial_summary.cc

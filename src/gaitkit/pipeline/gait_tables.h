@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "gaitkit/gait/treadmill.h"
 #include "gaitkit/config/subject.h"
 #include "gaitkit/gait/trial_gait.h"
 #include "gaitkit/io/gait_tables.h"
@@ -17,9 +18,14 @@ inline GaitInput GaitInputFromFit(const Subject& subject, const TrialFit& fit,
   return GaitInputFromFit(subject.markers, fit, rows);
 }
 
+// On a treadmill (gait/treadmill.h: detected, or stated in `treadmill`) the paths go to the
+// belt frame first; `treadmill_out` receives the estimate.
 inline GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<MarkerRow>& rows,
-                                     const TrialFit& fit, GaitInput* input = nullptr) {
-  return AnalyseTrialGait(subject.markers, subject.contact, subject.floor_line, rows, fit, input);
+                                     const TrialFit& fit, GaitInput* input = nullptr,
+                                     const TreadmillOptions& treadmill = {},
+                                     TreadmillEstimate* treadmill_out = nullptr) {
+  return AnalyseTrialGait(subject.markers, subject.contact, subject.floor_line, rows, fit, input,
+                          treadmill, treadmill_out);
 }
 
 }  // namespace gaitkit

@@ -8,13 +8,16 @@
 #include "gaitkit/config/stage_models.h"
 #include "gaitkit/config/subject.h"
 #include "gaitkit/fit/trial_fit.h"
+#include "gaitkit/gait/treadmill.h"
 #include "gaitkit/io/fit_tables.h"
 
 namespace gaitkit {
 
 inline TrialFit FitTrial(const Subject& subject, const std::vector<MarkerRow>& rows,
                          const LegFitOptions& options) {
-  return FitTrial(TrialFitModelOf(subject), rows, options);
+  TrialFitModel model = TrialFitModelOf(subject);
+  model.belt_velocity_m_s = MarkerBeltVelocity(subject.chain, subject.markers, rows);
+  return FitTrial(model, rows, options);
 }
 
 }  // namespace gaitkit

@@ -33,6 +33,9 @@ struct TrialResults {
   bool joints_with_sd = false;       // `gaitkit fit` writes joints.csv's *_sd_deg columns
   std::optional<GaitAnalysis> gait;  // gait stage: events, strides, the levelled hip
   std::optional<GaitInput> gait_input;
+  std::optional<TreadmillEstimate> treadmill;  // gait stage: the belt (or "no treadmill")
+  std::optional<double> incline_deg;           // stated by the trial file or --incline-deg
+  nlohmann::json trial;                        // the trial file's contents (null without one)
   std::optional<TrialEnergy> energy;     // energy stage
   std::optional<nlohmann::json> summary;  // summary.json, built from the structs above
   bool overlay = false;                   // overlay.mp4 wanted (needs the video and the fit)

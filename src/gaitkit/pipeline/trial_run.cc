@@ -1,5 +1,7 @@
 #include "gaitkit/pipeline/trial_run.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +13,9 @@
 #include "gaitkit/io/marker_source.h"
 #include "gaitkit/pipeline/output_registry.h"
 #include "gaitkit/pipeline/trial_summary.h"
+#include "gaitkit/camera/scale_plane.h"
+#include "gaitkit/config/trial_config.h"
+#include "gaitkit/pipeline/treadmill_summary.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/video/frame_cache.h"
 
@@ -43,7 +48,8 @@ RunResult RunTrial(const RunOptions& options) {
   // Which files this run writes, known before any work: refuse early without --force.
   TrialResults results;
   results.video = options.video;
-  results.overlay = from_video && options.overlay;
+  // The overlay draws the fit on the video's own frames: not with a frame range (yet).
+  results.overlay = from_video && options.overlay && !options.first_frame;
   results.report = options.report;
   results.write_markers = !markers_in_place;
   if (from_video) results.track.emplace();  // filled by the track stage below
@@ -89,14 +95,48 @@ RunResult RunTrial(const RunOptions& options) {
     tracked_fraction = report.visible_fraction;
     warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
   }
+  if (options.first_frame) {
+    // The frame range: frames renumbered from 0, times kept.
+    std::vector<MarkerRow> kept;
+    int frames_in = 0;
+    for (MarkerRow r : results.markers) {
+      frames_in = std::max(frames_in, r.frame + 1);
+      if (r.frame < *options.first_frame || r.frame > *options.last_frame) continue;
+      r.frame -= *options.first_frame;
+      kept.push_back(std::move(r));
+    }
+    gaitkit::Check(!kept.empty(), "frames: the range [" + std::to_string(*options.first_frame) +
+                                      ", " + std::to_string(*options.last_frame) +
+                                      "] holds no frame of the trial (it has " +
+                                      std::to_string(frames_in) + ")");
+    results.markers = std::move(kept);
+  }
   lap(from_video ? "track" : "import");
   const TrialFit& fit = results.fit.emplace(FitTrial(subject, results.markers, subject.fit));
   lap("fit");
   warnings.insert(warnings.end(), fit.warnings.begin(), fit.warnings.end());
 
   const GaitAnalysis& gait = results.gait.emplace(
-      AnalyseTrialGait(subject, results.markers, fit, &results.gait_input.emplace()));
+      AnalyseTrialGait(subject, results.markers, fit, &results.gait_input.emplace(),
+                       options.treadmill, &results.treadmill.emplace()));
   warnings.insert(warnings.end(), gait.warnings.begin(), gait.warnings.end());
+  // A stated incline: the levelled frame is the ramp's; the energy model takes true vertical.
+  std::vector<Eigen::Vector2d> energy_hip_m = gait.hip_m;
+  if (options.incline_deg) {
+    const double incline = *options.incline_deg * kDegToRad;
+    const double tilt = gait.floor.TiltRad();
+    if (!gait.floor.determined || std::abs(tilt - incline) > 1.0 * kDegToRad) {
+      char w[240];
+      std::snprintf(w, sizeof w,
+                    "incline: the floor line's fitted tilt is %.2f deg%s, the trial file states "
+                    "%.2f deg (more than 1 deg apart: a wrong incline or plane calibration?)",
+                    tilt * kRadToDeg, gait.floor.determined ? "" : " (undetermined)",
+                    *options.incline_deg);
+      warnings.push_back(w);
+    }
+    const Eigen::Rotation2Dd to_vertical(incline);
+    for (Eigen::Vector2d& p : energy_hip_m) p = to_vertical * p;
+  }
 
   lap("gait");
   std::vector<StrideWindow> windows;
@@ -104,22 +144,29 @@ RunResult RunTrial(const RunOptions& options) {
   const double contact_time =
       std::isfinite(gait.summary.stance_s.mean) ? gait.summary.stance_s.mean : 0.0;
   const TrialEnergy& energy = results.energy.emplace(
-      ComputeTrialEnergy(subject, fit, gait.hip_m, windows, contact_time));
+      ComputeTrialEnergy(subject, fit, energy_hip_m, windows, contact_time));
   warnings.insert(warnings.end(), energy.warnings.begin(), energy.warnings.end());
 
   lap("energy");
   for (const std::string& w : TrialQualityWarnings(subject, tracked_fraction, fit))
     warnings.push_back(w);
 
+  if (results.plane && IsScaleOnly(*results.plane))
+    warnings.push_back(ScaleOnlyLimitations(*results.plane));
+  results.incline_deg = options.incline_deg;
+  results.trial = options.trial;
   SummarySources sources;
   sources.subject = options.subject;
   sources.video = options.video;
+  sources.camera = options.camera;
+  sources.plane = options.plane;
   sources.markers = from_video ? options.out_dir / "markers.csv" : options.markers;
   result.summary = results.summary.emplace(
       TrialSummaryJson(results, sources, tracked_fraction, warnings));
   result.warnings = warnings;
 
-  results.overlay_options = {options.overlay_scale, frames ? &*frames : nullptr};
+  results.overlay_options = {options.overlay_scale, frames ? &*frames : nullptr,
+                             &*results.treadmill};
   const WrittenOutputs written = WriteOutputs(results, plan, options.out_dir, options.force);
   result.files = written.files;
   double write_s = 0, overlay_s = 0;
@@ -128,6 +175,51 @@ RunResult RunTrial(const RunOptions& options) {
   result.stage_seconds.emplace_back("write", write_s);
   if (results.overlay) result.stage_seconds.emplace_back("overlay", overlay_s);
   return result;
+}
+
+RunOptions WithTrialFile(const fs::path& trial_yaml, const RunOptions& cli,
+                         bool cli_treadmill) {
+  const TrialConfig trial = LoadTrialConfig(trial_yaml);
+  RunOptions o = cli;
+  auto pick = [](const fs::path& from_cli, const fs::path& from_trial) {
+    return from_cli.empty() ? from_trial : from_cli;
+  };
+  o.subject = pick(cli.subject, trial.subject);
+  o.camera = pick(cli.camera, trial.camera);
+  o.plane = pick(cli.plane, trial.plane);
+  // One source of points: a video or markers on the command line replaces the trial's.
+  if (cli.video.empty() && cli.markers.empty()) o.video = trial.video, o.markers = trial.markers;
+  o.mapping = pick(cli.mapping, trial.mapping);
+  if (!cli.fps) o.fps = trial.fps;
+  if (!cli_treadmill) o.treadmill = trial.treadmill;
+  if (!cli.incline_deg) o.incline_deg = trial.incline_deg;
+  if (!cli.first_frame) o.first_frame = trial.first_frame, o.last_frame = trial.last_frame;
+  gaitkit::Check(!o.subject.empty(), trial_yaml.string() +
+                                         ": subject: missing (give it in the trial file or "
+                                         "with --subject)");
+  o.trial = {{"file", trial_yaml.string()},
+             {"contents", trial.text},
+             {"notes", trial.notes},
+             {"resolved",
+              {{"subject", o.subject.string()},
+               {"camera", o.camera.string()},
+               {"plane", o.plane.string()},
+               {"video", o.video.string()},
+               {"markers", o.markers.string()},
+               {"fps", o.fps ? nlohmann::json(*o.fps) : nlohmann::json()},
+               {"treadmill", o.treadmill.mode == TreadmillMode::kAuto   ? nlohmann::json("auto")
+                             : o.treadmill.mode == TreadmillMode::kNone ? nlohmann::json("none")
+                                                                        : nlohmann::json(
+                                                                              {{"belt_speed_mm_s",
+                                                                                o.treadmill.given_belt_speed_m_s *
+                                                                                    kMToMm}})},
+               {"incline_deg", o.incline_deg ? nlohmann::json(*o.incline_deg) : nlohmann::json()},
+               {"frames", o.first_frame ? nlohmann::json({*o.first_frame, *o.last_frame})
+                                        : nlohmann::json()}}},
+             {"definitions",
+              "the trial file as read; command-line options override it; resolved: what was "
+              "used"}};
+  return o;
 }
 
 std::string SummaryText(const nlohmann::json& s) {
@@ -179,6 +271,15 @@ std::string SummaryText(const nlohmann::json& s) {
                 num(e, "mean_kinetic_energy_mj"), num(e, "mechanical_power_mw"),
                 num(e, "contact_time_s"), num(e, "metabolic_power_w"), num(e, "efficiency"));
   out << line;
+  if (s.contains("treadmill") && s["treadmill"].value("treadmill", false)) {
+    const nlohmann::json& b = s["treadmill"];
+    std::snprintf(line, sizeof line,
+                  "treadmill (%s): belt %.1f mm/s (measured %.1f ± %.1f mm/s), velocity relative "
+                  "to the belt\n",
+                  b.value("mode", "?").c_str(), num(b, "belt_speed_mm_s"),
+                  num(b, "measured_belt_speed_mm_s"), num(b, "measured_belt_speed_sd_mm_s"));
+    out << line;
+  }
   for (const auto& w : s["quality"]["warnings"]) out << "warning: " << w.get<std::string>() << "\n";
   return out.str();
 }

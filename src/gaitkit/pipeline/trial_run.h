@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "gaitkit/gait/treadmill.h"
+
 namespace gaitkit {
 
 struct RunOptions {
@@ -32,6 +34,10 @@ struct RunOptions {
   // The frames decoded for tracking are kept for the overlay up to this many bytes (at the
   // overlay's scale: 1.66 GB for 10 s of 720p at 60 fps); a longer video is decoded again.
   std::size_t overlay_cache_bytes = std::size_t{2} << 30;
+  TreadmillOptions treadmill;         // auto-detected unless stated (trial file)
+  std::optional<double> incline_deg;  // a ramp or tilted belt, rising along travel (trial file)
+  nlohmann::json trial;               // the trial file's contents, recorded in summary.json
+  std::optional<int> first_frame, last_frame;  // the frame range to use (inclusive)
   void Check() const;   // exactly one of video / markers; a video needs camera and plane
 };
 
@@ -44,6 +50,13 @@ struct RunResult {
 };
 
 RunResult RunTrial(const RunOptions& options);
+
+// The options of a trial file (config/trial_config.h) with the command line's on top: every
+// path, the fps, the treadmill and the incline given on the command line (non-empty in
+// `command_line`; `command_line_treadmill` true when it states the treadmill) win. The trial
+// file's contents go into `trial` for summary.json.
+RunOptions WithTrialFile(const std::filesystem::path& trial_yaml, const RunOptions& command_line,
+                         bool command_line_treadmill);
 
 // The short console summary, shaped like the paper's Table 1 plus the lengths and energy.
 std::string SummaryText(const nlohmann::json& summary);

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 
+#include "gaitkit/camera/scale_plane.h"
 #include "gaitkit/gait/table1_row.h"
+#include "gaitkit/pipeline/treadmill_summary.h"
 #include "gaitkit/pipeline/gait_tables.h"
 #include "gaitkit/util/json_number.h"
 #include "gaitkit/util/units.h"
@@ -64,6 +66,8 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
   s["subject"] = sources.subject.string();
   s["video"] = from_video ? sources.video.string() : "";
   s["markers"] = sources.markers.string();
+  s["camera"] = sources.camera.string();  // the report shows the calibration's quality
+  s["plane"] = sources.plane.string();
   s["fps"] = from_video ? r.track->fps : TrialFrameRate(fit);
   s["frames"] = fit.time_s.size();
   s["direction"] = fit.right_to_left ? "left" : "right";
@@ -81,7 +85,33 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
         {"ankle", {{"min", limit(range.ankle_min_deg)}, {"max", limit(range.ankle_max_deg)}}}};
     bridged_share[range.leg] = range.bridged_fraction;
   }
+  if (r.treadmill) {
+    s["treadmill"] = TreadmillJson(*r.treadmill);
+    if (r.treadmill->treadmill) {
+      s["gait"]["definitions"] =
+          s["gait"]["definitions"].get<std::string>() + kTreadmillGaitDefinitions;
+    }
+  }
+  if (r.incline_deg) {
+    s["incline"] = {
+        {"stated_deg", *r.incline_deg},
+        {"fitted_tilt_deg", gait.floor.TiltRad() * kRadToDeg},
+        {"definitions",
+         "strides and lengths are along the levelled floor (the ramp); the energy model's hip "
+         "path is the levelled one turned back by the stated incline, so gravity is true "
+         "vertical; a warning when the fitted tilt is more than 1 deg from the stated one"}};
+  }
+  if (!r.trial.is_null()) s["trial"] = r.trial;
+  if (r.plane) {
+    s["calibration"] = {{"method", IsScaleOnly(*r.plane) ? "scale_only" : "board"},
+                        {"plane", r.plane->board_spec}};
+    if (IsScaleOnly(*r.plane)) s["calibration"]["uncorrected"] = ScaleOnlyLimitations(*r.plane);
+  }
   s["energy"] = EnergyJson(*r.energy);
+  if (r.treadmill && r.treadmill->treadmill) {
+    s["energy"]["definitions"] =
+        s["energy"]["definitions"].get<std::string>() + kTreadmillEnergyDefinitions;
+  }
   s["table1"] = Table1Json(MakeTable1Row(gait.summary, subject.mass_kg));
   s["quality"] = {
       {"tracked_fraction", tracked_fraction},

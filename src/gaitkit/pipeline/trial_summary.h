@@ -15,6 +15,7 @@ namespace gaitkit {
 // What summary.json records about where the trial came from.
 struct SummarySources {
   std::filesystem::path subject, video, markers;  // markers: the markers.csv the fit read
+  std::filesystem::path camera, plane;  // the calibration files (the report shows their quality)
 };
 
 // Warnings for a tracked fraction under 60 %, a fit RMS over 3 × the markers' sigma and a leg

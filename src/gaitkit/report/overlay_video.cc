@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
@@ -126,7 +127,8 @@ int WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const T
           cv::line(image, joints[j - 1], joints[j], colour, thick(thickness), cv::LINE_AA);
         for (const cv::Point2f& p : joints)
           cv::circle(image, p, thick(thickness + 1), colour, -1, cv::LINE_AA);
-        phases += "  " + leg.leg + (stance ? ": stance" : ": swing");
+        const bool belt = options.treadmill && options.treadmill->treadmill;
+        phases += "  " + leg.leg + (stance ? (belt ? ": stance (on belt)" : ": stance") : ": swing");
       }
       for (const MarkerRow* r : markers_of[f]) {
         cv::circle(image,
@@ -135,6 +137,12 @@ int WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const T
       }
       char text[160];
       std::snprintf(text, sizeof text, "frame %d  t = %.3f s", f, fit.time_s[f]);
+      const TreadmillEstimate* belt = options.treadmill;
+      if (belt && belt->treadmill && f < static_cast<int>(belt->speed_m_s.size())) {
+        const std::size_t used = std::strlen(text);
+        std::snprintf(text + used, sizeof text - used, "  belt %.0f mm/s",
+                      belt->speed_m_s[f] * 1000);
+      }
       for (int pass = 0; pass < 2; ++pass) {  // dark outline, then white text: legible anywhere
         const cv::Scalar c = pass ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0);
         const int t = pass ? 1 : 4;

@@ -5,7 +5,8 @@
 // ankle and foot joined by segments, green in stance and orange in swing (from the detected
 // contacts), the far leg thinner; every marker the tracker reported as a white ring (a hidden
 // marker gets nothing: nothing was measured there); the frame number, time and each leg's
-// phase in the corner. Fitted points go back to pixels through the walking plane at each
+// phase in the corner; on a treadmill also the belt speed in that frame, and a stance foot
+// reads "on belt". Fitted points go back to pixels through the walking plane at each
 // leg's lateral offset, unmirrored for a right-to-left walk.
 
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/config/subject.h"
 #include "gaitkit/gait/contact_detection.h"
+#include "gaitkit/gait/treadmill.h"
 #include "gaitkit/fit/trial_fit.h"
 #include "gaitkit/io/trial_tables.h"
 #include "gaitkit/video/frame_cache.h"
@@ -27,6 +29,8 @@ struct OverlayOptions {
   // The frames as decoded for tracking (at `scale`), so the video is not decoded again;
   // null, or overflowed, decodes `video` (on its own thread).
   const FrameCache* frames = nullptr;
+  // On a treadmill: the belt speed per frame is shown and a stance foot reads "on belt".
+  const TreadmillEstimate* treadmill = nullptr;
 };
 
 // Streams the frames into `out` (H.264 from an ffmpeg process with x264's veryfast preset,
