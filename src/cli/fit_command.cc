@@ -2,7 +2,7 @@
 //             [--mapping M.yaml] [--fps F] -o DIR [--force]
 //
 // FILE is our markers.csv, a DeepLabCut CSV or a DLTdv8 xypts CSV (sniffed); the last two
-// are in pixels and need the camera and plane (pipeline/marker_source.h).
+// are in pixels and need the camera and plane (io/marker_source.h).
 
 #include <iostream>
 #include <memory>
@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "gaitkit/io/marker_source.h"
+#include "gaitkit/config/stage_models.h"
 #include "gaitkit/pipeline/stage_runs.h"
 
 namespace gaitkit::cli {
@@ -65,13 +66,14 @@ Command FitCommand() {
           std::cout << "\n";
           for (const std::string& w : report.warnings) std::cerr << "warning: " << w << "\n";
           for (const std::string& w : fit.warnings) std::cerr << "warning: " << w << "\n";
+          const std::vector<std::string> names = LinkNames(s);  // the subject's segments
           for (const LegFitResult& leg : fit.legs) {
-            std::cout << "fit " << leg.leg << ": femur " << leg.link_lengths_m[0] * 1e3 << " ± "
-                      << leg.link_lengths_sd_m[0] * 1e3 << ", tibiotarsus "
-                      << leg.link_lengths_m[1] * 1e3 << " ± " << leg.link_lengths_sd_m[1] * 1e3
-                      << ", tarsometatarsus " << leg.link_lengths_m[2] * 1e3 << " ± "
-                      << leg.link_lengths_sd_m[2] * 1e3 << " mm; RMS " << leg.rms_m * 1e3
-                      << " mm\n";
+            std::cout << "fit " << leg.leg << ":";
+            for (int k = 0; k < 3; ++k) {
+              std::cout << (k ? ", " : " ") << names[k] << " " << leg.link_lengths_m[k] * 1e3
+                        << " ± " << leg.link_lengths_sd_m[k] * 1e3;
+            }
+            std::cout << " mm; RMS " << leg.rms_m * 1e3 << " mm\n";
           }
           std::cout << "wrote " << *out << "/joints.csv and fit.json"
                     << (report.format == PointFormat::kGaitkit ? "" : " and markers.csv") << "\n";

@@ -6,15 +6,10 @@
 #include <sstream>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 namespace {
-
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 std::string Format(const char* format, double value) {
   char buffer[64];

@@ -15,17 +15,12 @@
 #include "gaitkit/fit/cost_functions.h"
 #include "gaitkit/geometry/planar_leg_ik.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 // Fills NaN entries by linear interpolation in time, and holds the ends flat.
 void FillGaps(std::vector<double>* values) {
@@ -119,7 +114,7 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
         absolute[s][k] = std::atan2((*b - *a).y(), (*b - *a).x());
       }
     }
-    if (distances.size() >= 3) lengths[s] = Median(distances);
+    if (distances.size() >= 3) lengths[s] = UpperMedian(distances);
   }
   for (const SegmentAngleObservation& a : obs.angles) {
     for (int s = 0; s < 3; ++s) {
@@ -278,7 +273,7 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
     std::vector<double> errors;
     for (const MarkerObservation& m : obs.markers) errors.push_back(marker_error(m));
     // The median length of a 2-D Gaussian residual is 1.1774 σ (Rayleigh).
-    const double sigma_hat = Median(errors) / 1.1774;
+    const double sigma_hat = UpperMedian(errors) / 1.1774;
     const double cutoff =
         std::max(kGrossErrorSigmas * sigma_hat, kGrossErrorHubers * options.huber_m);
     bool any = false;
@@ -360,7 +355,7 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
     PlanarFrame(leg, frames, frames.foot, lengths.data(), q[k].data(), &x, &y, &angle);
     result.foot_m.push_back(hip[k] + Eigen::Vector2d(x, y));
   }
-  result.residual_median_m = Median(frame_residuals);
+  result.residual_median_m = UpperMedian(frame_residuals);
   const double stand_out =
       std::max(kHighResidualFactor * result.residual_median_m, options.marker_sigma_m);
   std::vector<bool> has_rejected(n, false);
@@ -457,7 +452,7 @@ std::vector<bool> GrossErrorsInTime(const std::vector<MarkerObservation>& marker
   if (all.empty()) return gross;
   // The median length of a 2-D Gaussian miss is 1.1774 σ (Rayleigh).
   const double cutoff =
-      std::max(kGrossErrorSigmas * Median(all) / 1.1774, kTimeScreenHubers * huber_m);
+      std::max(kGrossErrorSigmas * UpperMedian(all) / 1.1774, kTimeScreenHubers * huber_m);
   for (const auto& [key, indices] : tracks) {
     std::vector<int> at(n, -1);
     for (int i : indices) at[markers[i].frame] = i;

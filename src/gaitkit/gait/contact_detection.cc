@@ -4,16 +4,11 @@
 #include <cmath>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 
 namespace {
-
-double Median(std::vector<double> v) {
-  const std::size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + m, v.end());
-  return v[m];
-}
 
 // ...then refined where the height leaves (or rejoins) the stance's own level. A foot whose
 // velocity is continuous leaves the floor with h ≈ ½·a·τ², so √h grows linearly with the time
@@ -33,9 +28,9 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   if (b - a + 1 < 3) return coarse_t;
   std::vector<double> y;
   for (int j = a; j <= b; ++j) y.push_back(foot_m[j].y());
-  const double level = Median(y);
+  const double level = UpperMedian(y);
   for (double& v : y) v = std::abs(v - level);
-  const double gate = std::max(4 * 1.4826 * Median(y), options.refine_min_height_m);
+  const double gate = std::max(4 * 1.4826 * UpperMedian(y), options.refine_min_height_m);
   const int step = touchdown ? -1 : 1;
   // Walk from mid-stance out to the first frame clear of the level.
   int j1 = (a + b) / 2;

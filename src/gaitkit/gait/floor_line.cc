@@ -7,16 +7,10 @@
 
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/units.h"
+#include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 namespace {
-
-double Median(std::vector<double> v) {
-  const std::size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + m, v.end());
-  if (v.size() % 2) return v[m];
-  return 0.5 * (v[m] + *std::max_element(v.begin(), v.begin() + m));
-}
 
 struct LineFit {
   double a = 0, b = 0, rms = 0, b_sd = 0;

@@ -7,6 +7,7 @@
 #include "gaitkit/gait/frame_interpolation.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/units.h"
+#include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 namespace {
@@ -20,13 +21,6 @@ struct Phase {
   bool footprint_valid = false;
   Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();
 };
-
-double Median(std::vector<double> v) {
-  const std::size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + m, v.end());
-  if (v.size() % 2) return v[m];
-  return 0.5 * (v[m] + *std::max_element(v.begin(), v.begin() + m));
-}
 
 class Clip {
  public:

@@ -7,6 +7,7 @@
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/json_number.h"
 #include "gaitkit/util/units.h"
+#include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 
@@ -39,16 +40,6 @@ std::vector<JointRow> TrialJointRows(const TrialFit& fit,
   }
   return rows;
 }
-
-namespace {
-
-double MedianOf(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
 
 nlohmann::json LinkLengthsJson(const Subject& subject, const LegFitResult& leg) {
   const std::vector<std::string> names = LinkNames(subject);
@@ -87,8 +78,8 @@ nlohmann::json TrialFitJson(const Subject& subject, const TrialFit& fit) {
         const double sd = leg.q_sd[f][q] * kRadToDeg;
         if (std::isfinite(sd)) (leg.bridged[f] ? gap : seen).push_back(sd);
       }
-      l["angle_sd_median_deg"][joints[q]] = {{"seen", NumberOrNull(MedianOf(seen))},
-                                             {"bridged", NumberOrNull(MedianOf(gap))}};
+      l["angle_sd_median_deg"][joints[q]] = {{"seen", NumberOrNull(UpperMedian(seen))},
+                                             {"bridged", NumberOrNull(UpperMedian(gap))}};
     }
     if (!leg.covariance_note.empty()) l["covariance"] = leg.covariance_note;
     l["solver"] = {{"iterations", leg.iterations},

@@ -19,6 +19,13 @@ double Median(std::vector<double> values) {
   return 0.5 * (lower + upper);
 }
 
+double UpperMedian(std::vector<double> values) {
+  if (values.empty()) return kNaN;
+  const size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  return values[mid];
+}
+
 double MedianAbsoluteDeviation(const std::vector<double>& values) {
   const double centre = Median(values);
   std::vector<double> deviations;

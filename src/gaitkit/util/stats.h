@@ -10,6 +10,10 @@ namespace gaitkit {
 
 // The middle value; for an even count the mean of the two middle values.
 double Median(std::vector<double> values);
+// The upper of the two middle values for an even count (what one std::nth_element at n / 2
+// gives); NaN for none. The fit's robust screens, its residual medians and the contact levels
+// were tuned with this one, so they keep it: the outputs stay as they were.
+double UpperMedian(std::vector<double> values);
 // Median absolute deviation from the median (unscaled).
 double MedianAbsoluteDeviation(const std::vector<double>& values);
 // 1.4826 × MAD: the SD of a normal sample, robust to outliers.
