@@ -74,9 +74,9 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   if (b - a + 1 < 3) return coarse_t;
   std::vector<double> y;
   for (int j = a; j <= b; ++j) y.push_back(foot_m[j].y());
-  const double level = Median(y);
+  const double level = UpperMedian(y);
   for (double& v : y) v = std::abs(v - level);
-  const double gate = std::max(4 * 1.4826 * Median(y), options.refine_min_height_m);
+  const double gate = std::max(4 * 1.4826 * UpperMedian(y), options.refine_min_height_m);
   const int step = touchdown ? -1 : 1;
   // Walk from mid-stance out to the first frame clear of the level.
   int j1 = (a + b) / 2;
