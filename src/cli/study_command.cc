@@ -105,8 +105,11 @@ Command StudyCommand() {
             auto dry_run = std::make_shared<bool>(false);
             sub->add_option("MANIFEST", *manifest, "study.csv: one row per trial")->required();
             sub->add_option("-o,--out", *out, "Output folder (trials/<id>/, study/)")->required();
-            sub->add_option("-j,--jobs", *jobs, "Trials at once (local cores, or cluster jobs)")
-                ->check(CLI::PositiveNumber);
+            CLI::Option* jobs_opt =
+                sub->add_option("-j,--jobs", *jobs,
+                                "Trials at once: local cores (default 1), or cluster jobs "
+                                "(default: the profile's)")
+                    ->check(CLI::PositiveNumber);
             sub->add_option("--profile", *profile,
                             "Snakemake profile: a folder, or a name under pipelines/profiles/ "
                             "(slurm)");
@@ -143,8 +146,10 @@ Command StudyCommand() {
                 fs::path p = *profile;
                 const fs::path named = workflow.parent_path() / "profiles" / *profile;
                 if (!fs::exists(p) && fs::exists(named)) p = named;
-                argv.insert(argv.end(), {"--profile", fs::absolute(p).string(), "--jobs",
-                                         std::to_string(*jobs)});
+                argv.insert(argv.end(), {"--profile", fs::absolute(p).string()});
+                if (jobs_opt->count() > 0) {
+                  argv.insert(argv.end(), {"--jobs", std::to_string(*jobs)});
+                }
               } else {
                 argv.insert(argv.end(), {"--cores", std::to_string(*jobs)});
               }
