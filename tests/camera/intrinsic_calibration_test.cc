@@ -46,9 +46,8 @@ SyntheticResult CalibrateRendered(const Board& board, const std::vector<Eigen::I
     // (issue 17): the three rendered-view tests below pass 0 px, because at the stated 0.3 px
     // they miss the targets of ExpectAccurate (measured: checkerboard 11x8 cx +2.07 px > 1.5;
     // charuco 10x7 fx +0.39 % > 0.2 %, true corners 0.150 px > 0.1; aprilgrid 5x4 cx -2.00 px,
-    // true corners 0.103 px).
-    // With 20 views the
-    // principal point and focal length are not determined to those targets at that noise.
+    // true corners 0.103 px). With 20 views the principal point and focal length are not
+    // determined to those targets at that noise.
     std::normal_distribution<float> noise(0.0f, static_cast<float>(corner_noise_px));
     for (cv::Point2f& p : detection->corners_px) p += cv::Point2f(noise(rng), noise(rng));
     for (std::size_t k = 0; k < detection->corner_ids.size(); ++k) {
