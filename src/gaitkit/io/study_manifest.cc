@@ -44,6 +44,8 @@ std::vector<std::string> StudyTrial::RunArguments() const {
     std::snprintf(text, sizeof text, "%.10g", *fps);
     args.insert(args.end(), {"--fps", text});
   }
+  // The manifest's default is overground ("none"); auto detects the belt, a number states it.
+  args.insert(args.end(), {"--treadmill", treadmill});
   return args;
 }
 

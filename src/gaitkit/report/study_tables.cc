@@ -79,12 +79,6 @@ std::vector<StudyTrialResult> GatherStudyResults(const StudyManifest& manifest,
         if (w.is_string()) r.flags.push_back(w.get<std::string>());
       }
     }
-    if (t.treadmill != "none") {
-      // This gaitkit run has no treadmill option: say so rather than report overground values
-      // for a treadmill trial without a word.
-      r.flags.push_back("treadmill '" + t.treadmill +
-                        "' in the manifest, but the trial was analysed as overground walking");
-    }
     if (have_status && status.contains("report_error")) {
       r.flags.push_back("report.html: " + status["report_error"].get<std::string>());
     }
