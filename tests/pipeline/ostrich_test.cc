@@ -152,10 +152,13 @@ TEST_F(OstrichTest, MtpRidesOnTheToesAboveTheGround) {
   // never fire; the floor line learned from the stance minima sits there instead.
   ASSERT_EQ(fit_->legs.size(), 2u);
   for (std::size_t l = 0; l < 2; ++l) {
-    std::cout << fit_->legs[l].leg << ": floor line (mtp, lowest 10 %) "
-              << fit_->contacts[l].floor_y_m << " m above the ground\n";
-    EXPECT_GT(fit_->contacts[l].floor_y_m, 0.18);
-    EXPECT_LT(fit_->contacts[l].floor_y_m, 0.26);
+    // Contact detection on the fitted (unlevelled) mtp path, as the fit stage used to do it.
+    const ContactEvents contacts =
+        DetectContacts(fit_->time_s, fit_->legs[l].foot_m, subject_->contact);
+    std::cout << fit_->legs[l].leg << ": floor line (mtp, lowest 10 %) " << contacts.floor_y_m
+              << " m above the ground\n";
+    EXPECT_GT(contacts.floor_y_m, 0.18);
+    EXPECT_LT(contacts.floor_y_m, 0.26);
   }
 }
 
