@@ -59,8 +59,8 @@ int Gather(const StudyManifest& m, const fs::path& out) {
   int ok = 0;
   for (const StudyTrialResult& r : results) ok += r.status == "ok";
   std::cout << "study: " << ok << " of " << results.size() << " trials finished, "
-            << m.errors.size() << " manifest rows could not run; wrote "
-            << (out / "study").string() << "/{trials.csv,summary.csv,errors.csv,report.html}\n";
+            << m.errors.size() << " manifest rows could not run; wrote " << (out / "study").string()
+            << "/{trials.csv,summary.csv,errors.csv,report.html}\n";
   return kExitOk;
 }
 
@@ -129,7 +129,8 @@ Command StudyCommand() {
               }
               if (*gather) return Gather(m, *out);
 
-              for (const StudyRowError& e : m.errors) std::cerr << "gaitkit study: " << e.message << "\n";
+              for (const StudyRowError& e : m.errors)
+                std::cerr << "gaitkit study: " << e.message << "\n";
               std::error_code ec;
               const fs::path self = fs::read_symlink("/proc/self/exe", ec);
               const fs::path workflow = FindSnakefile(*snakefile, ec ? fs::path() : self);
@@ -138,8 +139,12 @@ Command StudyCommand() {
                                               "GAITKIT_SNAKEFILE");
               fs::create_directories(*out);
               std::vector<std::string> argv = {
-                  "snakemake", "--snakefile", fs::absolute(workflow).string(), "--directory",
-                  fs::absolute(*out).string(), "--config",
+                  "snakemake",
+                  "--snakefile",
+                  fs::absolute(workflow).string(),
+                  "--directory",
+                  fs::absolute(*out).string(),
+                  "--config",
                   "manifest=" + fs::absolute(*manifest).string(),
                   "gaitkit=" + (ec ? std::string("gaitkit") : self.string())};
               if (!profile->empty()) {
@@ -156,9 +161,8 @@ Command StudyCommand() {
               if (*dry_run) argv.push_back("--dry-run");
               const int code = RunProcess(argv);
               if (code != 0) {
-                std::cerr << "gaitkit study: snakemake exited with " << code
-                          << " (its log is in " << (fs::path(*out) / ".snakemake" / "log").string()
-                          << ")\n";
+                std::cerr << "gaitkit study: snakemake exited with " << code << " (its log is in "
+                          << (fs::path(*out) / ".snakemake" / "log").string() << ")\n";
                 return kExitInternal;
               }
               if (*dry_run) return kExitOk;

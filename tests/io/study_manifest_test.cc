@@ -2,6 +2,8 @@
 // free columns are carried, and each wrong row is kept out with its line and column while
 // the other rows stay.
 
+#include "gaitkit/io/study_manifest.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,7 +11,6 @@
 #include <fstream>
 #include <string>
 
-#include "gaitkit/io/study_manifest.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 
@@ -47,8 +48,8 @@ TEST_F(StudyManifestTest, GoodRowsResolveRelativeToTheManifest) {
   EXPECT_EQ(m.trials[0].video, (fs::absolute(dir_) / "data" / "video.mp4").lexically_normal());
   EXPECT_EQ(m.trials[1].free[1], (std::pair<std::string, std::string>{"condition", "fast"}));
   const std::vector<std::string> args = m.trials[1].RunArguments();
-  EXPECT_EQ(args, (std::vector<std::string>{"--subject", m.trials[1].subject.string(),
-                                            "--markers", m.trials[1].markers.string()}));
+  EXPECT_EQ(args, (std::vector<std::string>{"--subject", m.trials[1].subject.string(), "--markers",
+                                            m.trials[1].markers.string()}));
 }
 
 TEST_F(StudyManifestTest, BadRowsNameTheirLineAndColumnAndTheOthersStay) {

@@ -17,9 +17,9 @@ std::vector<JointRow> ReadJointsCsv(const std::filesystem::path& path) {
   for (std::size_t c = 0; c < lines[0].cells.size(); ++c) {
     column[lines[0].cells[c]] = static_cast<int>(c);
   }
-  const char* required[] = {"frame",    "time_s",   "leg",       "hip_deg",
-                            "knee_deg", "ankle_deg", "hip_x_mm", "hip_y_mm",
-                            "foot_x_mm", "foot_y_mm", "contact", "fit_residual_mm"};
+  const char* required[] = {"frame",     "time_s",    "leg",      "hip_deg",
+                            "knee_deg",  "ankle_deg", "hip_x_mm", "hip_y_mm",
+                            "foot_x_mm", "foot_y_mm", "contact",  "fit_residual_mm"};
   for (const char* name : required) {
     Check(column.count(name) > 0, path.string() + ":" + std::to_string(lines[0].number) +
                                       ": no column '" + name + "'; expected joints.csv's header '" +

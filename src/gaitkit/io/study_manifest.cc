@@ -11,8 +11,8 @@ namespace gaitkit {
 namespace fs = std::filesystem;
 namespace {
 
-const std::set<std::string> kKnownColumns = {"trial", "subject", "video",  "markers", "camera",
-                                             "plane", "mapping", "fps",    "treadmill"};
+const std::set<std::string> kKnownColumns = {"trial", "subject", "video", "markers",  "camera",
+                                             "plane", "mapping", "fps",   "treadmill"};
 
 std::string Trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -57,8 +57,9 @@ std::vector<fs::path> StudyTrial::Inputs() const {
 
 StudyManifest ReadStudyManifest(const fs::path& path) {
   const std::vector<CsvLine> lines = ReadCsvLines(path);
-  Check(!lines.empty(), path.string() + ": empty file; expected a header naming the columns "
-                                        "trial,subject,video|markers,camera,plane,...");
+  Check(!lines.empty(), path.string() +
+                            ": empty file; expected a header naming the columns "
+                            "trial,subject,video|markers,camera,plane,...");
   StudyManifest m;
   m.file = path;
   const fs::path base = fs::absolute(path).parent_path();
@@ -122,8 +123,8 @@ StudyManifest ReadStudyManifest(const fs::path& path) {
       }
       const fs::path p = fs::path(text).is_absolute() ? fs::path(text) : base / text;
       if (!fs::is_regular_file(p)) {
-        fail(name, "file '" + text + "' not found (looked for " + p.lexically_normal().string() +
-                       ")");
+        fail(name,
+             "file '" + text + "' not found (looked for " + p.lexically_normal().string() + ")");
       }
       return p.lexically_normal();
     };

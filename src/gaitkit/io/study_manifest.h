@@ -40,10 +40,10 @@ struct StudyTrial {
 
 struct StudyRowError {
   int line = 0;
-  int column = 0;          // 1-based; 0 when the row as a whole is wrong
-  std::string column_name; // empty with column 0
-  std::string trial_id;    // as written in the row (may be empty)
-  std::string message;     // "study.csv:5: column 3 (video): ..."
+  int column = 0;           // 1-based; 0 when the row as a whole is wrong
+  std::string column_name;  // empty with column 0
+  std::string trial_id;     // as written in the row (may be empty)
+  std::string message;      // "study.csv:5: column 3 (video): ..."
 };
 
 struct StudyManifest {

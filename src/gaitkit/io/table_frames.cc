@@ -13,10 +13,9 @@ TableFrames CollectFrames(const std::vector<std::pair<int, double>>& frame_times
   std::map<int, double> times;
   for (const auto& [frame, t] : frame_times) {
     auto [it, inserted] = times.emplace(frame, t);
-    Check(inserted || it->second == t, what + ": frame " + std::to_string(frame) +
-                                           " has two different times (" +
-                                           std::to_string(it->second) + " and " +
-                                           std::to_string(t) + " s)");
+    Check(inserted || it->second == t,
+          what + ": frame " + std::to_string(frame) + " has two different times (" +
+              std::to_string(it->second) + " and " + std::to_string(t) + " s)");
   }
   TableFrames out;
   for (const auto& [frame, t] : times) {

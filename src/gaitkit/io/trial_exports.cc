@@ -48,8 +48,9 @@ fs::path SubjectOf(const ExportOptions& options) {
   } catch (const nlohmann::json::exception& e) {
     throw Error(summary.string() + ": not valid JSON (" + e.what() + ")");
   }
-  Check(s.contains("subject") && s["subject"].is_string() && !s["subject"].get<std::string>().empty(),
-        summary.string() + ": no \"subject\" key; pass --subject S.yaml");
+  Check(
+      s.contains("subject") && s["subject"].is_string() && !s["subject"].get<std::string>().empty(),
+      summary.string() + ": no \"subject\" key; pass --subject S.yaml");
   return s["subject"].get<std::string>();
 }
 

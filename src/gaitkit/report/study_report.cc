@@ -18,11 +18,20 @@ std::string Html(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -47,7 +56,8 @@ Curves ReadCycles(const fs::path& file) {
       const auto& c = lines[i].cells;
       if (c.size() < 8) continue;
       for (int j = 0; j < 3; ++j) {
-        curves[c[1]][j].push_back(CsvNumber(c[2 + 2 * j], file, lines[i].number, 3 + 2 * j, "mean"));
+        curves[c[1]][j].push_back(
+            CsvNumber(c[2 + 2 * j], file, lines[i].number, 3 + 2 * j, "mean"));
       }
     }
   } catch (const Error&) {
@@ -79,14 +89,14 @@ std::string CurvesSvg(const std::vector<std::pair<std::string, Curves>>& trials,
   svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
       << "' viewBox='0 0 " << w << " " << h << "' role='img' aria-label='" << names[joint]
       << " angle'>";
-  svg << "<text x='" << left << "' y='14' font-size='12'>" << names[joint]
-      << "_deg (θ" << joint + 2 << ") vs % of stride</text>";
-  svg << "<rect x='" << left << "' y='" << top << "' width='" << w - left - right
-      << "' height='" << h - top - bottom << "' fill='none' stroke='#999'/>";
+  svg << "<text x='" << left << "' y='14' font-size='12'>" << names[joint] << "_deg (θ" << joint + 2
+      << ") vs % of stride</text>";
+  svg << "<rect x='" << left << "' y='" << top << "' width='" << w - left - right << "' height='"
+      << h - top - bottom << "' fill='none' stroke='#999'/>";
   for (int t = 0; t <= 4; ++t) {
     const double v = lo + (hi - lo) * t / 4.0;
-    svg << "<text x='" << left - 4 << "' y='" << y(v) + 4
-        << "' font-size='10' text-anchor='end'>" << Fixed(v, 0) << "</text>";
+    svg << "<text x='" << left - 4 << "' y='" << y(v) + 4 << "' font-size='10' text-anchor='end'>"
+        << Fixed(v, 0) << "</text>";
     svg << "<text x='" << x(25.0 * t) << "' y='" << h - bottom + 14
         << "' font-size='10' text-anchor='middle'>" << 25 * t << "</text>";
   }
@@ -94,9 +104,8 @@ std::string CurvesSvg(const std::vector<std::pair<std::string, Curves>>& trials,
   for (const auto& [id, curves] : trials) {
     for (const auto& [leg, c] : curves) {
       const std::vector<double>& v = c[joint];
-      svg << "<polyline fill='none' stroke-width='1.5' stroke='" << kPalette[k % 10]
-          << "'" << (leg == curves.begin()->first ? "" : " stroke-dasharray='4 3'")
-          << " points='";
+      svg << "<polyline fill='none' stroke-width='1.5' stroke='" << kPalette[k % 10] << "'"
+          << (leg == curves.begin()->first ? "" : " stroke-dasharray='4 3'") << " points='";
       for (std::size_t i = 0; i < v.size(); ++i) {
         if (!std::isfinite(v[i])) continue;
         svg << Fixed(x(100.0 * i / std::max<std::size_t>(1, v.size() - 1)), 1) << ","
@@ -118,7 +127,9 @@ std::string StudyReportHtml(const StudyManifest& manifest,
   for (const StudyTrialResult& r : results) order.push_back(&r);
   // Failed first, then flagged, then the rest; manifest order within each.
   std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
-    auto rank = [](const StudyTrialResult* r) { return r->status != "ok" ? 0 : r->Flagged() ? 1 : 2; };
+    auto rank = [](const StudyTrialResult* r) {
+      return r->status != "ok" ? 0 : r->Flagged() ? 1 : 2;
+    };
     return rank(a) < rank(b);
   });
   int ok = 0, flagged = 0;
@@ -137,8 +148,8 @@ std::string StudyReportHtml(const StudyManifest& manifest,
       << "</style></head><body>\n";
   out << "<h1>Study " << Html(manifest.file.filename().string()) << "</h1>\n";
   out << "<p>" << results.size() + manifest.errors.size() << " rows: " << results.size()
-      << " trials run, " << ok << " finished, " << flagged << " flagged; "
-      << manifest.errors.size() << " manifest errors. Source: " << Html(manifest.file.string())
+      << " trials run, " << ok << " finished, " << flagged << " flagged; " << manifest.errors.size()
+      << " manifest errors. Source: " << Html(manifest.file.string())
       << ". Tables: <a href='trials.csv'>trials.csv</a>, <a href='summary.csv'>summary.csv</a>, "
       << "<a href='errors.csv'>errors.csv</a>.</p>\n";
 
@@ -150,11 +161,12 @@ std::string StudyReportHtml(const StudyManifest& manifest,
 
   const std::vector<StudyColumn> columns = StudyNumericColumns(results);
   const std::vector<std::pair<std::string, int>> shown = {
-      {"table1_step_length_mm", 1}, {"table1_step_frequency_hz", 3},
-      {"table1_step_velocity_mm_s", 1}, {"duty_factor", 3}, {"double_support_fraction", 3},
-      {"strides", 0}, {"mean_kinetic_energy_mj", 1}, {"mechanical_power_mw", 0},
-      {"metabolic_power_w", 2}, {"efficiency_percent", 1}, {"tracked_fraction", 2},
-      {"fit_rms_mm", 2}};
+      {"table1_step_length_mm", 1},     {"table1_step_frequency_hz", 3},
+      {"table1_step_velocity_mm_s", 1}, {"duty_factor", 3},
+      {"double_support_fraction", 3},   {"strides", 0},
+      {"mean_kinetic_energy_mj", 1},    {"mechanical_power_mw", 0},
+      {"metabolic_power_w", 2},         {"efficiency_percent", 1},
+      {"tracked_fraction", 2},          {"fit_rms_mm", 2}};
   std::vector<std::pair<const StudyColumn*, int>> table_columns;
   for (const auto& [name, digits] : shown) {
     for (const StudyColumn& c : columns) {
@@ -162,7 +174,8 @@ std::string StudyReportHtml(const StudyManifest& manifest,
     }
   }
   for (const StudyColumn& c : columns) {  // the link lengths
-    if (c.name.size() > 3 && c.name.ends_with("_mm") && c.pointer.to_string().starts_with("/link")) {
+    if (c.name.size() > 3 && c.name.ends_with("_mm") &&
+        c.pointer.to_string().starts_with("/link")) {
       table_columns.push_back({&c, 1});
     }
   }
@@ -183,7 +196,8 @@ std::string StudyReportHtml(const StudyManifest& manifest,
       out << Html(r->trial.id);
     }
     out << "</td><td class='l'>" << Html(r->status) << "</td>";
-    for (const auto& [name, value] : r->trial.free) out << "<td class='l'>" << Html(value) << "</td>";
+    for (const auto& [name, value] : r->trial.free)
+      out << "<td class='l'>" << Html(value) << "</td>";
     out << "<td class='l'>" << Html(StudySubjectName(r->trial)) << "</td>";
     for (const auto& [c, digits] : table_columns) {
       out << "<td>" << Fixed(StudyValue(r->summary, *c), digits) << "</td>";

@@ -104,10 +104,9 @@ std::vector<StudyColumn> StudyNumericColumns(const std::vector<StudyTrialResult>
   for (const char* key : {"step_length_mm", "step_frequency_hz", "step_velocity_mm_s", "mass_g"}) {
     add(std::string("table1_") + key, std::string("/table1/") + key);
   }
-  for (const char* key :
-       {"stride_length_mm", "stride_length_sd_mm", "step_length_mm", "stride_frequency_hz",
-        "stride_frequency_sd_hz", "velocity_mm_s", "duty_factor", "duty_factor_sd",
-        "double_support_fraction", "strides"}) {
+  for (const char* key : {"stride_length_mm", "stride_length_sd_mm", "step_length_mm",
+                          "stride_frequency_hz", "stride_frequency_sd_hz", "velocity_mm_s",
+                          "duty_factor", "duty_factor_sd", "double_support_fraction", "strides"}) {
     add(key, std::string("/gait/") + key);
   }
   for (const StudyTrialResult& r : results) {
@@ -200,9 +199,9 @@ std::string StudySummaryCsv(const StudyManifest& manifest,
         }
         if (values.empty()) continue;
         const double mean = Mean(values), sd = SampleSD(values), half = Ci95HalfWidth(values);
-        out << CsvCell(group_by) << "," << CsvCell(group) << "," << c.name << ","
-            << values.size() << "," << Num(mean) << "," << Num(sd) << "," << Num(half) << ","
-            << Num(mean - half) << "," << Num(mean + half) << "\n";
+        out << CsvCell(group_by) << "," << CsvCell(group) << "," << c.name << "," << values.size()
+            << "," << Num(mean) << "," << Num(sd) << "," << Num(half) << "," << Num(mean - half)
+            << "," << Num(mean + half) << "\n";
       }
     }
   }
@@ -214,8 +213,8 @@ std::string StudyErrorsCsv(const StudyManifest& manifest,
   std::ostringstream out;
   out << "line,column,column_name,trial,message\n";
   for (const StudyRowError& e : manifest.errors) {
-    out << e.line << "," << e.column << "," << CsvCell(e.column_name) << ","
-        << CsvCell(e.trial_id) << "," << CsvCell(e.message) << "\n";
+    out << e.line << "," << e.column << "," << CsvCell(e.column_name) << "," << CsvCell(e.trial_id)
+        << "," << CsvCell(e.message) << "\n";
   }
   for (const StudyTrialResult& r : results) {
     if (r.status == "ok") continue;

@@ -16,10 +16,10 @@ namespace gaitkit {
 
 struct StudyTrialResult {
   StudyTrial trial;
-  std::filesystem::path dir;  // OUT/trials/<id>
-  std::string status;         // ok | failed | not run
-  std::string error;          // why it failed (gaitkit run's message)
-  nlohmann::json summary;     // summary.json, when ok
+  std::filesystem::path dir;       // OUT/trials/<id>
+  std::string status;              // ok | failed | not run
+  std::string error;               // why it failed (gaitkit run's message)
+  nlohmann::json summary;          // summary.json, when ok
   std::vector<std::string> flags;  // summary.json's quality.warnings plus the study's notes
 
   bool Flagged() const { return status != "ok" || !flags.empty(); }
