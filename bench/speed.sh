@@ -44,14 +44,18 @@ best_of() {
 
 # The realistic clip: rendered once (deterministic for the scene's seed), then re-encoded.
 real="$work/realistic"
-if [ ! -f "$real/video.mp4" ]; then
+if [[ " ${FILES:-realistic} " == *" realistic "* && ! -f "$real/video.mp4" ]]; then
   echo "rendering bench/scenes/dove_10s.yaml (600 frames; a few minutes on 2 cores) ..." >&2
   "$gaitkit" synth --scene "$root/bench/scenes/dove_10s.yaml" -o "$work/render" --force >/dev/null
   mkdir -p "$real"
-  cp "$work/render/camera.yaml" "$work/render/plane.yaml" "$real/"
-  # Sensor noise varying frame to frame (allf=t), ~4 grey levels sd, then x264 at CRF 18.
-  ffmpeg -v error -y -i "$work/render/video.mp4" -vf "noise=alls=14:allf=t" \
-    -c:v libx264 -preset medium -crf 18 -pix_fmt yuv420p "$real/video.mp4"
+  # Calibrated from the rendered board views, as a user would.
+  "$gaitkit" calibrate intrinsics --board checkerboard:9x6:20 \
+    --images "$work/render"/calibration/*.jpg -o "$real/camera.yaml" >/dev/null
+  "$gaitkit" calibrate plane --camera "$real/camera.yaml" --board checkerboard:9x6:20 \
+    --image "$work/render/plane_board.jpg" -o "$real/plane.yaml" >/dev/null
+  # Sensor noise varying frame to frame (allf=t), then x264 at CRF 18: about 25 Mbit/s.
+  ffmpeg -v error -y -i "$work/render/video.mp4" -vf "noise=alls=7:allf=t" \
+    -c:v libx264 -preset veryfast -crf 18 -pix_fmt yuv420p "$real/video.mp4"
 fi
 
 bench_file() {
@@ -87,8 +91,12 @@ bench_file() {
   return 0
 }
 
-bench_file realistic "$real"
-bench_file dove_slow "$root/sample_videos/dove_slow"
+for f in ${FILES:-realistic dove_slow}; do
+  case $f in
+    realistic) bench_file realistic "$real" ;;
+    *) bench_file "$f" "$root/sample_videos/$f" ;;
+  esac
+done
 
 fit_bench="$(dirname "$(dirname "$(dirname "$gaitkit")")")/bench/fit_bench"
 echo

@@ -15,7 +15,7 @@ GAITKIT_PACKAGES=(
   libcli11-dev                       # command line
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # bench/
-  ffmpeg                             # overlay.mp4 is encoded by an ffmpeg process (x264 veryfast); bench/speed.sh
+  ffmpeg                             # overlay.mp4 is encoded by an ffmpeg process (x264 ultrafast); bench/speed.sh
   opencv-doc                         # OpenCV's sample chessboard photos (left*.jpg) + their calibration, for tests
 )
 

@@ -83,10 +83,16 @@ void WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const 
 
   Progress progress("overlay " + out.filename().string(), static_cast<int>(fit.time_s.size()));
   cv::Mat image;
+  // Buffers to draw into, reused once the encoder has let go of them (a fresh 2.7 MB buffer
+  // per frame costs page faults comparable to the drawing itself).
+  std::vector<cv::Mat> buffers(8);
   auto next = [&](int f) {
     if (cache) {
       if (f >= static_cast<int>(cache->frames().size())) return false;
-      image = cache->frames()[f].clone();  // drawn into: the kept frame stays clean
+      cv::Mat& buffer = buffers[f % buffers.size()];
+      if (buffer.empty() || buffer.u == nullptr || buffer.u->refcount > 1) buffer = cv::Mat();
+      cache->frames()[f].copyTo(buffer);  // drawn into: the kept frame stays clean
+      image = buffer;
       return true;
     }
     if (!capture->Read(&image)) return false;

@@ -28,7 +28,7 @@ struct OverlayOptions {
   const FrameCache* frames = nullptr;
 };
 
-// Streams the frames into `out` (H.264 from an ffmpeg process with x264's veryfast preset,
+// Streams the frames into `out` (H.264 from an ffmpeg process with x264's ultrafast preset,
 // video/piped_video_writer.h; written to a temporary name and renamed when complete; never
 // over an existing file unless `force`). Frames beyond the fit are copied without drawing.
 // Throws Error for a video that cannot be read or written.

@@ -2,9 +2,10 @@
 
 // An H.264 file written by an `ffmpeg` process that reads raw BGR frames from a pipe, fed by a
 // thread of our own through a bounded queue: drawing the next frame, decoding and x264's own
-// threads all overlap. x264's `veryfast` preset encodes 720p several times faster than the
+// threads all overlap. x264's fast presets encode 720p several times faster than the
 // default (`medium`, what OpenCV's writer uses) at a quality that does not matter for a
-// drawing over the video. When no `ffmpeg` program is found, OpenCV's writer (in-process,
+// drawing over the video; `ultrafast` halves veryfast's time again (measured on the bench's
+// 720p clip: 3.3 against 8 ms a frame of CPU) for a larger file (~3 Mbit/s). When no `ffmpeg` program is found, OpenCV's writer (in-process,
 // slower) is used instead, with the same output. x264 gives the same bytes for the same
 // frames whatever its thread timing.
 
@@ -21,7 +22,7 @@
 namespace gaitkit {
 
 struct VideoEncoderOptions {
-  std::string preset = "veryfast";  // x264's speed/size trade-off
+  std::string preset = "ultrafast";  // x264's speed/size trade-off
   int crf = 23;                     // x264's constant quality (lower: better, bigger)
   int queue_frames = 4;             // frames waiting for the encoder
 };
@@ -43,7 +44,7 @@ class PipedVideoWriter {
   // Waits until every frame is encoded and the file is complete; throws Error (with the
   // encoder's message) when it is not.
   void Close();
-  // "ffmpeg libx264 veryfast" or "OpenCV avc1": what wrote the file.
+  // "ffmpeg libx264 ultrafast" or "OpenCV avc1": what wrote the file.
   const std::string& encoder() const { return encoder_; }
 
  private:
