@@ -33,7 +33,7 @@ struct OverlayOptions {
   const TreadmillEstimate* treadmill = nullptr;
 };
 
-// Streams the frames into `out` (H.264 from an ffmpeg process with x264's veryfast preset,
+// Streams the frames into `out` (H.264 from an ffmpeg process with x264's ultrafast preset,
 // video/piped_video_writer.h; written to a temporary name and renamed when complete; never
 // over an existing file unless `force`). `contacts` (one per leg, the gait stage's) colour the
 // phases. Frames beyond the fit are copied without drawing. Returns the number of frames
