@@ -16,5 +16,5 @@ gaitkit_add_library(report
     study_report.cc
     study_tables.cc
     trial_folder.cc
-  DEPS gaitkit::io gaitkit::config gaitkit::camera gaitkit::fit gaitkit::gait gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::util
+  DEPS gaitkit::io gaitkit::config gaitkit::camera gaitkit::fit gaitkit::gait gaitkit::dynamics gaitkit::synth gaitkit::geometry gaitkit::video gaitkit::util
        nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -178,10 +178,16 @@ int WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const T
 
 void CheckVideoFrames(const std::filesystem::path& file, int frames_expected,
                       const std::string& shown_name) {
+  // The container's own frame index (the mp4's sample table, written only when the encoder
+  // finished) and a decodable first frame: a full disk or a killed encoder leaves a file that
+  // does not open, or indexes fewer frames. Decoding every frame again would cost as much as
+  // the tracking's decode (issue 14), for no more certainty.
   cv::VideoCapture capture(file.string());
   int frames = 0;
   if (capture.isOpened()) {
-    while (capture.grab()) ++frames;
+    cv::Mat first;
+    if (capture.read(first) && !first.empty())
+      frames = static_cast<int>(std::lround(capture.get(cv::CAP_PROP_FRAME_COUNT)));
   }
   Check(frames == frames_expected,
         shown_name + ": reading it back gives " + std::to_string(frames) + " frames, not the " +
