@@ -239,7 +239,7 @@ TEST(TreadmillRunTest, ScaleOnlyPlaneGivesTheFullCalibrationsStrides) {
       r.x_mm = p.x(), r.y_mm = p.y();
     }
     TrialFit fit = FitTrial(subject, mapped, subject.fit);
-    return AnalyseTrialGait(subject, mapped, &fit);
+    return AnalyseTrialGait(subject, mapped, fit);
   };
   const GaitAnalysis with_full = strides(full), with_scale = strides(scale);
   ASSERT_EQ(with_full.strides.size(), with_scale.strides.size());

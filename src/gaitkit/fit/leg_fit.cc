@@ -1,4 +1,5 @@
 #include "gaitkit/fit/leg_fit.h"
+#include "gaitkit/util/units.h"
 
 #include <ceres/ceres.h>
 
@@ -20,8 +21,6 @@
 
 namespace gaitkit {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Fills NaN entries by linear interpolation in time, and holds the ends flat.
 void FillGaps(std::vector<double>* values) {

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "gaitkit/gait/contact_detection.h"
+#include "gaitkit/util/units.h"
 #include "gaitkit/gait/floor_line.h"
 #include "gaitkit/gait/stride_plausibility.h"
 
@@ -75,7 +76,6 @@ struct GaitOptions {
   void Check() const;
 };
 
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Stride {
   int leg = 0;

@@ -18,7 +18,6 @@
 namespace gaitkit {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A visible point may lie this far outside the image (DeepLabCut's location refinement can
 // put a point at the very edge a pixel or two out); further out, the points come from another
 // resolution or a cropped video, and the plane mapping would be wrong.

@@ -19,8 +19,6 @@
 namespace gaitkit {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 std::string FormatNumber(double v) {
   std::ostringstream out;
   out << v;

@@ -14,8 +14,6 @@
 namespace gaitkit {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // The subject with one leg's fitted link lengths (mass properties follow the inertia model).
 Subject FittedSubject(const Subject& subject, const LegFitResult& leg) {
   Subject fitted = subject;

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "gaitkit/util/units.h"
 
 namespace gaitkit {
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}
 
 double Median(std::vector<double> values) {
   if (values.empty()) return kNaN;

@@ -3,9 +3,13 @@
 // Unit conversions. The library works in SI (m, s, kg, rad); files use mm, g, deg, mJ, mW.
 // Converting happens once, at the edge (DESIGN.md §2), with these factors.
 
+#include <limits>
 #include <numbers>
 
 namespace gaitkit {
+
+// "Not measured": the one NaN every layer uses for a value it could not determine.
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 inline constexpr double kMmToM = 1e-3;
 inline constexpr double kMToMm = 1e3;
