@@ -116,16 +116,18 @@ std::vector<std::string> Entries(const fs::path& dir) {
 std::string VideoRun(const fs::path& out, const std::string& extra = "") {
   return "run --subject " + kDove + " --camera " + (kSample / "camera.yaml").string() +
          " --plane " + (kSample / "plane.yaml").string() + " --video " +
-         (kSample / "video.mp4").string() + " -o " + out.string() + " " + extra;
+         (kSample / "video.mp4").string() + " -o " + out.string() + " --no-report " + extra;
 }
 std::string MarkersRun(const fs::path& out, const std::string& extra = "") {
   return "run --subject " + kDove + " --markers " + (kSample / "truth_markers.csv").string() +
          " -o " + out.string() + " " + extra;
 }
 
+// Without the report (its figures/ vary with the data); sorted.
 const std::vector<std::string> kVideoRunFiles = {
-    "cycles.csv",  "energy.csv",   "fit.json",   "joints.csv", "markers.csv",
-    "overlay.mp4", "strides.csv", "summary.json", "track.json"};
+    "angles.mot", "cycles.csv",  "dlc.csv",   "energy.csv",  "events.csv",   "fit.json",
+    "joints.csv", "markers.csv", "overlay.mp4", "steps.csv", "strides.csv", "summary.json",
+    "track.json", "trial.trc"};
 
 // Starts gaitkit with `args` (split on spaces), output discarded; returns its pid.
 pid_t Start(const std::string& args) {

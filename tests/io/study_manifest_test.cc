@@ -49,7 +49,8 @@ TEST_F(StudyManifestTest, GoodRowsResolveRelativeToTheManifest) {
   EXPECT_EQ(m.trials[1].free[1], (std::pair<std::string, std::string>{"condition", "fast"}));
   const std::vector<std::string> args = m.trials[1].RunArguments();
   EXPECT_EQ(args, (std::vector<std::string>{"--subject", m.trials[1].subject.string(), "--markers",
-                                            m.trials[1].markers.string()}));
+                                            m.trials[1].markers.string(), "--treadmill",
+                                            m.trials[1].treadmill}));
 }
 
 TEST_F(StudyManifestTest, BadRowsNameTheirLineAndColumnAndTheOthersStay) {

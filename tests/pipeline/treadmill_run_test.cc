@@ -19,6 +19,7 @@
 #include "gaitkit/camera/scale_plane.h"
 #include "gaitkit/config/scene_config.h"
 #include "gaitkit/config/trial_config.h"
+#include "gaitkit/io/joints_csv_reader.h"
 #include "gaitkit/pipeline/gait_tables.h"
 #include "gaitkit/pipeline/synth_run.h"
 #include "gaitkit/pipeline/trial_fit.h"
@@ -180,20 +181,34 @@ TEST(TreadmillRunTest, RampAtFiveDegreesMatchesTheLevelWalkAndUsesTrueVertical) 
       << r["quality"]["warnings"];
   // The same strides and joint angles relative to the ramp as on the level (the knee and
   // ankle are relative angles, the same in both truths; each fit is within 1° of its truth,
-  // so the two within 2°).
+  // so the two within 2°). The angles are compared frame by frame over the frames observed
+  // (not bridged) in both walks: the summary's ranges cover each walk's own observed frames,
+  // and the ramp hides other frames than the level walk does.
   for (const char* key : {"stride_length_mm", "stride_frequency_hz", "duty_factor"}) {
     const double level_value = Num(l["gait"][key]);
     EXPECT_NEAR(Num(r["gait"][key]), level_value, 0.01 * std::abs(level_value) + 0.005) << key;
   }
-  for (const char* leg : {"left", "right"}) {
-    for (const char* joint : {"knee", "ankle"}) {
-      for (const char* end : {"min", "max"}) {
-        EXPECT_NEAR(Num(r["angles_deg"][leg][joint][end]), Num(l["angles_deg"][leg][joint][end]),
-                    2.0)
-            << leg << " " << joint << " " << end;
-      }
-    }
+  const std::vector<JointRow> level_joints = ReadJointsCsv(dir / "level_run" / "joints.csv");
+  const std::vector<JointRow> ramp_joints = ReadJointsCsv(dir / "ramp_run" / "joints.csv");
+  ASSERT_EQ(level_joints.size(), ramp_joints.size());
+  int compared = 0;
+  double knee_sq = 0, ankle_sq = 0;
+  for (std::size_t i = 0; i < level_joints.size(); ++i) {
+    const JointRow& a = level_joints[i];
+    const JointRow& b = ramp_joints[i];
+    ASSERT_EQ(a.frame, b.frame);
+    ASSERT_EQ(a.leg, b.leg);
+    if (a.bridged || b.bridged) continue;
+    ++compared;
+    knee_sq += (b.knee_deg - a.knee_deg) * (b.knee_deg - a.knee_deg);
+    ankle_sq += (b.ankle_deg - a.ankle_deg) * (b.ankle_deg - a.ankle_deg);
   }
+  ASSERT_GT(compared, static_cast<int>(level_joints.size()) / 2);
+  // RMS over the frames, as the 1° per fit is an RMS.
+  EXPECT_LE(std::sqrt(knee_sq / compared), 2.0);
+  EXPECT_LE(std::sqrt(ankle_sq / compared), 2.0);
+  std::printf("ramp vs level over %d frames: knee %.2f deg RMS, ankle %.2f deg RMS\n", compared,
+              std::sqrt(knee_sq / compared), std::sqrt(ankle_sq / compared));
   // True vertical: climbing at 414 mm/s × sin 5° lifts the 310 g bird's weight at
   // m g v sin θ = 110 mW, work the levelled (ramp) frame would not see. Adding a steady rise c
   // to every frame's energy change d adds Σ max(0, d + c) − Σ max(0, d) to the positive work:

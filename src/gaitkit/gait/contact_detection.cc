@@ -11,57 +11,14 @@ namespace gaitkit {
 
 namespace {
 
-// The exponent p in [1, 2.5] that makes h^(1/p) collinear over three equally spaced frames
-// with rising heights ha < hb < hc: the second difference of h^(1/p) is positive below the
-// true p (h^(1/p) convex) and negative above it, so bisection finds it.
-double ShapeExponent(double ha, double hb, double hc) {
-  auto curvature = [&](double p) {
-    return std::pow(ha, 1 / p) - 2 * std::pow(hb, 1 / p) + std::pow(hc, 1 / p);
-  };
-  double lo = 1, hi = 2.5;
-  if (curvature(lo) <= 0) return lo;
-  if (curvature(hi) >= 0) return hi;
-  for (int i = 0; i < 40; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (curvature(mid) > 0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
-// The time from the event to the nearer of three frames Δ apart (heights h1, h2, h3, the first
-// nearest the event) on h = A·sin^p(π·u / T): for a given p, g = h^(1/p) ∝ sin(π·u / T), and
-// g2 / g1 = sin(a + d) / sin(a) with a = π·τ / T, d = π·Δ / T gives cot a = (g2/g1 − cos d) /
-// sin d. p in [1, 2.5] is the one whose τ also predicts h3 best.
-double HalfSineTau(double h1, double h2, double h3, double dt, double swing_s) {
-  const double pi = 3.14159265358979323846;
-  const double d = pi * dt / swing_s;
-  double best_tau = 0, best_err = 1e300;
-  for (int i = 0; i <= 150; ++i) {
-    const double p = 1 + 0.01 * i;
-    const double r2 = std::pow(h2 / h1, 1 / p), r3 = std::pow(h3 / h1, 1 / p);
-    const double a = std::atan2(std::sin(d), r2 - std::cos(d));
-    if (!(a > 0) || a + 2 * d >= pi) continue;
-    const double err = std::abs(std::log(std::sin(a + 2 * d) / std::sin(a)) - std::log(r3));
-    if (err < best_err) best_err = err, best_tau = a * swing_s / pi;
-  }
-  return best_tau;
-}
-
-// ...then refined where the height leaves (or rejoins) the stance's own level. The stance
-// level is the median height over the stance, its noise the MAD; a frame is clear of the level
-// above max(4 × that noise, refine_min_height_m). Near the event the height grows as a power
-// of the time τ since it, h = a·τ^p, with p = 2 for a foot that leaves with continuous
-// velocity (gaitkit's sin² swing), 1.5 for a sin^1.5 clearance, 1 for a linear descent that
-// lands with a vertical speed. So h^(1/p) is linear in time, and with the first two clear
-// frames (heights h1 < h2, Δ apart) τ = Δ / ((h2/h1)^(1/p) − 1) before (after) the nearest.
-// p is read off the data (the p that makes h^(1/p) collinear over three frames, in [1, 2.5])
-// from the three frames nearest the event when the frame on the level is measurably (3 × its
-// noise) in the air, else from the first three clear frames when they rise within the lower
-// half of the swing; otherwise (a low frame rate, where the third frame is near the apex) the
-// event is the middle of the times p = 1 and p = 2 give.
-// Either way the frames on the level bound the event: the model may not lift any of them above
-// the gate (the first one may still be in the air, below it). One rule for every
-// way a foot meets the ground, tested on five profiles at 30-240 fps (swing_profile_test.cc).
+// ...then refined where the height leaves (or rejoins) the stance's own level. (The power-law
+// and half-sine rule tried for issue 12 moved the real ostrich's events by 90-130 ms against
+// its force plates, so this rule stays until one passes both.) A foot whose
+// velocity is continuous leaves the floor with h ≈ ½·a·τ², so √h grows linearly with the time
+// τ since the event: the line through √h at the first two frames clear of the stance level,
+// extended back to zero, gives the event. The stance level is the median height over the
+// stance, its noise the MAD; a result outside the frames around the change keeps the
+// threshold's time.
 double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& foot_m,
                    const std::vector<bool>& contact, int k, const ContactOptions& options,
                    double coarse_t) {
@@ -81,51 +38,21 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   // Walk from mid-stance out to the first frame clear of the level.
   int j1 = (a + b) / 2;
   while (j1 >= 0 && j1 < n && foot_m[j1].y() - level <= gate) j1 += step;
-  const int j2 = j1 + step, j3 = j2 + step, j0 = j1 - step;
+  const int j2 = j1 + step, j0 = j1 - step;
   if (j2 < 0 || j2 >= n || j0 < 0 || j0 >= n) return coarse_t;
   const double h1 = foot_m[j1].y() - level, h2 = foot_m[j2].y() - level;
   if (!(h2 > h1)) return coarse_t;
-  const double dt = std::abs(time_s[j2] - time_s[j1]);
-  // The swing's duration: its frames off the stance (the run of non-contact frames), ± a frame.
-  int swing_frames = 0;
-  for (int j = touchdown ? k - 1 : k; j >= 0 && j < n && !contact[j]; j += step) ++swing_frames;
-  const double swing_s = (swing_frames + 1) * dt;
-  const double noise = 1.4826 * Median(y);
-  const double h0 = foot_m[j0].y() - level;
-  const double h3 = j3 >= 0 && j3 < n ? foot_m[j3].y() - level : -1;
-  // The swing's apex next to the event: walk out while the height rises.
-  double apex = h2;
-  for (int j = j2 + step; j >= 0 && j < n && foot_m[j].y() - level > apex; j += step)
-    apex = foot_m[j].y() - level;
-  // τ before the nearer of two frames Δ apart with heights ha < hb, for exponent p.
-  auto tau = [&](double ha, double hb, double p) { return dt / (std::pow(hb / ha, 1 / p) - 1); };
-  // The frames between the nearest clear one and the event are on the level (at most `gate`
-  // above it): the model may not lift the frame one Δ nearer the stance above the gate, which
-  // bounds τ by Δ / (1 − (gate/h1)^(1/p)); and never beyond 3 frames.
-  auto bounded = [&](double p) {
-    const double bound = dt / (1 - std::pow(gate / h1, 1 / p));
-    return std::min({tau(h1, h2, p), bound, 3 * dt});
-  };
-  double t_from_j1 = 0;
-  if (h0 > std::max(3 * noise, 1e-5) && h0 < h1) {
-    // The frame on the level is measurably in the air: the three frames nearest the event.
-    t_from_j1 = dt + std::min(tau(h0, h1, ShapeExponent(h0, h1, h2)), dt);
-  } else if (h3 > h2 && h3 <= 0.5 * apex) {
-    // Three clear frames in the lower half of the swing, where the power law holds.
-    const double p = ShapeExponent(h1, h2, h3);
-    t_from_j1 = std::min(tau(h1, h2, p), dt / (1 - std::pow(gate / h1, 1 / p)));
-    t_from_j1 = std::min(t_from_j1, 3 * dt);
-  } else if (h3 > 0 && swing_frames > 2 && swing_frames <= 6) {
-    // A low frame rate (a swing of 6 frames or fewer): the clear frames reach the apex, where
-    // no power law holds. The whole swing then: h = A·sin^p(π·u / T) with u the time from the
-    // event and T the swing's duration, p read off the three frames. (At higher rates the
-    // half-sine's sensitivity to T, known only to a frame, costs more than it gains.)
-    t_from_j1 = std::min(HalfSineTau(h1, h2, h3, dt, swing_s), dt / (1 - std::pow(gate / h1, 0.5)));
-  } else {
-    // A foot that leaves with continuous velocity: h ∝ τ² (√h linear in time).
-    t_from_j1 = bounded(2);
-  }
-  return time_s[j1] - step * t_from_j1;
+  const double r1 = std::sqrt(h1), r2 = std::sqrt(h2);
+  const double t = time_s[j1] - r1 * (time_s[j2] - time_s[j1]) / (r2 - r1);
+  // The event lies between the first frame clear of the level and the frame beyond the last
+  // one on it (that one may be in the air, below the gate), give or take the extrapolation's
+  // bias on a concave √h (half a frame).
+  const int jb = std::clamp(j0 - step, 0, n - 1);
+  const double half = 0.5 * std::abs(time_s[j1] - time_s[j0]);
+  const double lo = std::min(time_s[jb], time_s[j1]) - (touchdown ? 0 : half);
+  const double hi = std::max(time_s[jb], time_s[j1]) + (touchdown ? half : 0);
+  if (t < lo || t > hi) return coarse_t;
+  return t;
 }
 
 }  // namespace
