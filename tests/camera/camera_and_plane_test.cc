@@ -2,6 +2,7 @@
 // distortion disagrees with the camera stored in plane.yaml is an error naming both files,
 // the coefficient and both values; the bundled sample's own pair reads.
 
+#include "camera/temp_dir.h"
 #include "gaitkit/camera/camera_and_plane.h"
 
 #include <gmock/gmock.h>
@@ -36,8 +37,7 @@ std::string Read(const fs::path& p) {
 class EditedCamera {
  public:
   EditedCamera(const std::string& from, const std::string& to) {
-    std::string pattern = (fs::temp_directory_path() / "gaitkit_camplane_XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
+    dir_ = testing::TempDir("camplane");
     std::string text = Read(kSample / "camera.yaml");
     const std::size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "cli/run_gaitkit.h"
+#include "camera/temp_dir.h"
 #include "gaitkit/source_paths.h"
 
 namespace {
@@ -49,8 +50,7 @@ const std::string kDove = (kRoot / "pipelines" / "dove.yaml").string();
 class TempFolder {
  public:
   TempFolder() {
-    std::string pattern = (fs::temp_directory_path() / "gaitkit_atomic_XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
+    path_ = gaitkit::testing::TempDir("atomic");
   }
   ~TempFolder() {
     std::error_code ignored;

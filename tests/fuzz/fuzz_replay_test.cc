@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "camera/temp_dir.h"
 #include "gaitkit/camera/board.h"
 #include "gaitkit/camera/camera_file.h"
 #include "gaitkit/camera/walking_plane.h"
@@ -39,12 +40,7 @@ std::string Slurp(const fs::path& p) {
 
 // A unique folder for this test process's temporary copies.
 fs::path TempDir() {
-  static const fs::path dir = [] {
-    std::string pattern = (fs::temp_directory_path() / "gaitkit_fuzz_replay_XXXXXX").string();
-    const char* made = mkdtemp(pattern.data());
-    EXPECT_NE(made, nullptr);
-    return fs::path(pattern);
-  }();
+  static const fs::path dir = testing::TempDir("fuzz_replay");
   return dir;
 }
 

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/temp_dir.h"
 #include "gaitkit/config/subject.h"
 #include "gaitkit/io/deeplabcut_csv.h"
 #include "gaitkit/io/dlc_writer.h"
@@ -46,10 +47,7 @@ std::vector<std::string> SplitTabs(const std::string& line) {
   return cells;
 }
 
-fs::path TempDir() {
-  std::string pattern = (fs::temp_directory_path() / "gaitkit_export_XXXXXX").string();
-  return mkdtemp(pattern.data());
-}
+fs::path TempDir() { return testing::TempDir("export"); }
 
 TEST(TrcWriter, HeaderLayoutAndRoundTripOnDoveSlow) {
   const std::vector<MarkerRow> rows = ReadMarkersCsv(kSample / "truth_markers.csv");

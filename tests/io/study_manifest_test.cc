@@ -2,6 +2,7 @@
 // free columns are carried, and each wrong row is kept out with its line and column while
 // the other rows stay.
 
+#include "camera/temp_dir.h"
 #include "gaitkit/io/study_manifest.h"
 
 #include <gtest/gtest.h>
@@ -21,8 +22,7 @@ namespace fs = std::filesystem;
 class StudyManifestTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "gaitkit_manifest_XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
+    dir_ = testing::TempDir("manifest");
     fs::create_directories(dir_ / "data");
     for (const char* f : {"dove.yaml", "video.mp4", "camera.yaml", "plane.yaml", "m.csv"}) {
       std::ofstream(dir_ / "data" / f) << "x\n";
