@@ -213,5 +213,29 @@ TEST(ReportParts, InlinedSvgsKeepTheirIdsApart) {
   EXPECT_THROW(RenderGnuplotSvg(f), Error);
 }
 
+// One gnuplot process draws many figures exactly as it draws each alone: settings a figure
+// makes (here a log scale and a user variable) do not leak into the next, and a figure that
+// fails is named while the others are still drawn.
+TEST(ReportParts, FiguresDrawnTogetherEqualFiguresDrawnAlone) {
+  GnuplotFigure lines, logscale, broken, bars;
+  lines.data.push_back({"d", {{0, 1}, {1, 2}, {2, 0}}});
+  lines.script = "plot $d using 1:2 with lines title 'a'";
+  logscale.data.push_back({"d", {{1, 10}, {2, 100}}});
+  logscale.script = "set logscale y\nk = 3\nplot $d using 1:($2*k) with points";
+  broken.script = "plot $nosuchblock using 1:2";
+  bars.height_mm = 50;
+  bars.data.push_back({"d", {{0, 4}, {1, 5}}});
+  bars.script = "print exists('k')\nplot $d using 1:2 with boxes";
+  const std::vector<RenderedSvg> together = RenderGnuplotSvgs({&lines, &logscale, &broken, &bars});
+  ASSERT_EQ(together.size(), 4u);
+  EXPECT_EQ(together[0].svg, RenderGnuplotSvg(lines));
+  EXPECT_EQ(together[1].svg, RenderGnuplotSvg(logscale));
+  EXPECT_TRUE(together[2].svg.empty());
+  EXPECT_THAT(together[2].error, HasSubstr("nosuchblock"));
+  EXPECT_EQ(together[3].svg, RenderGnuplotSvg(bars));
+  EXPECT_THAT(together[3].svg, HasSubstr("height=\"50mm\""));
+  EXPECT_TRUE(together[0].error.empty() && together[3].error.empty());
+}
+
 }  // namespace
 }  // namespace gaitkit

@@ -76,7 +76,7 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
   roi &= cv::Rect(0, 0, hsv.cols, hsv.rows);
   std::vector<ColorBlob> blobs;
   if (roi.empty()) return blobs;
-  const cv::Mat view = hsv(roi);
+  cv::Mat view = hsv(roi);
 
   // Threshold, with the hue range split in two where it wraps at red.
   const double lo = rule.hue - rule.hue_tol, hi = rule.hue + rule.hue_tol;
@@ -90,6 +90,21 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     cv::Mat wrapped;
     range(lo < 0 ? lo + 180 : 0, lo < 0 ? 180 : hi - 180, &wrapped);
     mask |= wrapped;
+  }
+  // The rest only needs the pixels around the mask's set ones: the opening and the rim sampled
+  // 2 px beyond a blob reach no further than this margin, so the blobs are the same as over
+  // the whole view. A whole-frame search (a lost marker) then labels a small box, not 0.9 Mpx.
+  {
+    const cv::Rect set_pixels = cv::boundingRect(mask);
+    if (set_pixels.empty()) return blobs;
+    const int margin = std::max(0, options.opening_px) + 3;
+    const cv::Rect keep =
+        cv::Rect(set_pixels.x - margin, set_pixels.y - margin, set_pixels.width + 2 * margin,
+                 set_pixels.height + 2 * margin) &
+        cv::Rect(0, 0, view.cols, view.rows);
+    mask = mask(keep);
+    view = view(keep);
+    roi = cv::Rect(roi.x + keep.x, roi.y + keep.y, keep.width, keep.height);
   }
   if (options.opening_px > 0) {
     const int k = 2 * options.opening_px + 1;

@@ -72,9 +72,13 @@ RunResult RunTrial(const RunOptions& options) {
   // Track (or import), fit, gait, energy: all in memory first, each stage once.
   std::vector<std::string> warnings;
   double tracked_fraction = 0;
-  // The overlay draws on the frames decoded here rather than decoding the video twice.
+  // A reduced overlay draws on the frames decoded here, shrunk as they pass, rather than
+  // decoding the video twice. A full-size one decodes again: keeping every 2.7 MB frame of a
+  // 720p video cost more in page faults than the second decode saves (bench/speed.sh, 10 s at
+  // 720p: 13.2-13.7 s decoding again against 14.9-17.5 s keeping the frames; at scale 0.5,
+  // 6.6-8.6 s keeping them against 11.8-12.8 s decoding again).
   std::optional<FrameCache> frames;
-  if (from_video && options.overlay)
+  if (from_video && options.overlay && options.overlay_scale < 1)
     frames.emplace(options.overlay_scale, options.overlay_cache_bytes);
   if (from_video) {
     results.markers = TrackVideo(

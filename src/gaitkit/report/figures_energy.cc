@@ -143,15 +143,15 @@ GnuplotFigure PowerBesidePaper(const TrialFolder& t) {
 
 std::vector<ReportFigure> EnergyFigures(const TrialFolder& t) {
   std::vector<ReportFigure> out;
-  out.push_back(DrawFigure("energy_over_time", kSection, "Kinetic and potential energy",
+  out.push_back(PlanFigure("energy_over_time", kSection, "Kinetic and potential energy",
                            "Each body's kinetic and potential energy per frame (energy.csv: the "
                            "trunk and each leg's segments) and their sum, the whole body.",
                            [&] { return EnergyOverTime(t); }));
-  out.push_back(DrawFigure("work_per_stride", kSection, "Positive work per stride",
+  out.push_back(PlanFigure("work_per_stride", kSection, "Positive work per stride",
                            "The sum of the positive increments of the whole body's KE + PE from "
                            "a touchdown to the next touchdown of the same foot (summary.json).",
                            [&] { return WorkPerStride(t); }));
-  out.push_back(DrawFigure("power_vs_paper", kSection, "Power and efficiency beside the paper",
+  out.push_back(PlanFigure("power_vs_paper", kSection, "Power and efficiency beside the paper",
                            "Mechanical power (positive work ÷ stride time), metabolic power "
                            "(eq. 9 with the measured contact time) and their ratio, beside the "
                            "source paper's slow and moderate walks (§4.3-4.4).",

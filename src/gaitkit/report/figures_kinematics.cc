@@ -363,26 +363,26 @@ GnuplotFigure HipFigure(const TrialFolder& t, std::vector<LegSeries>* cache) {
 std::vector<ReportFigure> KinematicsFigures(const TrialFolder& t) {
   std::vector<LegSeries> cache;
   std::vector<ReportFigure> out;
-  out.push_back(DrawFigure("joint_angles", kSection, "Joint angles over the gait cycle",
+  out.push_back(PlanFigure("joint_angles", kSection, "Joint angles over the gait cycle",
                            "Hip, knee and ankle (the DH joint variables θ2-θ4) at 0-100 % of the "
                            "stride (touchdown to touchdown of the same foot): mean and ± 1 SD "
                            "band over the whole strides of each leg; dashed: the leg's mean "
                            "toe-off (its mean duty factor). From cycles.csv.",
                            [&] { return AnglesFigure(t); }));
-  out.push_back(DrawFigure("footfall", kSection, "Footfall diagram",
+  out.push_back(PlanFigure("footfall", kSection, "Footfall diagram",
                            "Stance of each foot over time (Hildebrand style), from joints.csv's "
                            "contact; duty factor and double support from summary.json.",
                            [&] { return FootfallFigure(t, &cache); }));
-  out.push_back(DrawFigure("stick_figures", kSection, "Stick figures over one stride",
+  out.push_back(PlanFigure("stick_figures", kSection, "Stick figures over one stride",
                            "Each leg's fitted chain (hip, knee, ankle, foot) at 10 % steps of "
                            "its first whole stride, hip fixed, drawn side by side.",
                            [&] { return SticksFigure(t, &cache); }));
-  out.push_back(DrawFigure("workspace", kSection, "Workspace: the foot relative to the hip",
+  out.push_back(PlanFigure("workspace", kSection, "Workspace: the foot relative to the hip",
                            "Every frame's foot position relative to the hip in the sagittal "
                            "frame (forward, up), stance and swing apart: the leg's workspace as "
                            "the source paper draws it (§4.1).",
                            [&] { return WorkspaceFigure(t, &cache); }));
-  out.push_back(DrawFigure("hip_height_speed", kSection, "Hip height and forward speed",
+  out.push_back(PlanFigure("hip_height_speed", kSection, "Hip height and forward speed",
                            "The fitted hip's height (y of joints.csv's sagittal frame) and its forward "
                            "speed (5-frame central difference) over time; dotted: the "
                            "touchdowns that bound each whole stride; dashed: the mean velocity.",

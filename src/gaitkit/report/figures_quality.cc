@@ -106,12 +106,12 @@ GnuplotFigure ResidualFigure(const TrialFolder& t) {
 
 std::vector<ReportFigure> QualityFigures(const TrialFolder& t) {
   std::vector<ReportFigure> out;
-  out.push_back(DrawFigure("marker_quality", kSection, "Markers found and their confidence",
+  out.push_back(PlanFigure("marker_quality", kSection, "Markers found and their confidence",
                            "Per marker, the share of frames it was found in (hidden markers "
                            "count as not found); and the histogram of the found markers' "
                            "confidence (below 0.5: partly hidden). From markers.csv.",
                            [&] { return MarkerFigure(t); }));
-  out.push_back(DrawFigure("fit_residuals", kSection, "Fit residuals over time",
+  out.push_back(PlanFigure("fit_residuals", kSection, "Fit residuals over time",
                            "Each leg's per-frame fit residual (joints.csv), with the frames where "
                            "a marker was missing and the smoothness prior carried the angles "
                            "shaded.",

@@ -51,7 +51,10 @@ void ReplaceAll(std::string* s, const std::string& from, const std::string& to) 
 }  // namespace
 
 bool GnuplotAvailable() {
-  return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  // Asked once per process: the answer does not change during a run, and each question
+  // costs a shell.
+  static const bool available = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  return available;
 }
 
 std::string GnuplotQuote(const std::string& text) {
@@ -60,16 +63,17 @@ std::string GnuplotQuote(const std::string& text) {
   return out + "'";
 }
 
-std::string RenderGnuplotSvg(const GnuplotFigure& figure) {
-  Check(GnuplotAvailable(),
-        "report: gnuplot is not installed (apt-get install gnuplot, or scripts/install_deps.sh); it draws the figures");
-  ScratchDir scratch;
-  const fs::path script = scratch.path() / "figure.gp", svg = scratch.path() / "figure.svg",
-                 err = scratch.path() / "stderr.txt";
+namespace {
+
+// The gnuplot commands that draw `figure` into `svg`: terminal, datablocks, the figure's own
+// script. `reset session` first, so a figure drawn after others in one gnuplot process starts
+// from the same state as one drawn alone (settings, variables and functions cleared).
+std::string FigureScript(const GnuplotFigure& figure, const fs::path& svg) {
   const int width_px = static_cast<int>(std::lround(figure.width_mm * kPxPerMm));
   const int height_px = static_cast<int>(std::lround(figure.height_mm * kPxPerMm));
   std::ostringstream gp;
-  gp << "set terminal svg size " << width_px << "," << height_px
+  gp << "reset session\n"
+     << "set terminal svg size " << width_px << "," << height_px
      << " dynamic enhanced font 'DejaVu Sans,9' background rgb 'white'\n"
      << "set output " << GnuplotQuote(svg.string()) << "\n"
      << "set encoding utf8\nset datafile missing 'NaN'\n";
@@ -90,20 +94,32 @@ std::string RenderGnuplotSvg(const GnuplotFigure& figure) {
     gp << "EOD\n";
   }
   gp << figure.script << "\nunset output\n";
+  return gp.str();
+}
+
+// Runs gnuplot once on `script` (in `scratch`); gnuplot's message when it fails, else empty.
+std::string RunGnuplot(const std::string& script, const fs::path& scratch) {
+  Check(GnuplotAvailable(),
+        "report: gnuplot is not installed (apt-get install gnuplot, or scripts/install_deps.sh); it draws the figures");
+  const fs::path file = scratch / "figures.gp", err = scratch / "stderr.txt";
   {
-    std::ofstream out(script);
-    out << gp.str();
-    Check(static_cast<bool>(out), "report: cannot write " + script.string());
+    std::ofstream out(file);
+    out << script;
+    Check(static_cast<bool>(out), "report: cannot write " + file.string());
   }
   const std::string command =
-      "gnuplot " + GnuplotQuote(script.string()) + " 2>" + GnuplotQuote(err.string());
+      "gnuplot " + GnuplotQuote(file.string()) + " 2>" + GnuplotQuote(err.string());
   const int status = std::system(command.c_str());
   std::string message = ReadAll(err);
   if (message.size() > 600) message = message.substr(0, 600) + "…";
-  Check(status == 0 && fs::is_regular_file(svg) && fs::file_size(svg) > 0,
-        "report: gnuplot failed: " + message);
+  return status == 0 ? std::string() : message.empty() ? "gnuplot exited with an error" : message;
+}
+
+// The SVG gnuplot wrote for `figure`, with its journal size on the root element (the viewBox
+// keeps the drawing scalable).
+std::string ReadSvg(const GnuplotFigure& figure, const fs::path& svg) {
+  Check(fs::is_regular_file(svg) && fs::file_size(svg) > 0, "report: gnuplot wrote no figure");
   std::string text = ReadAll(svg);
-  // A journal size on the root element; the viewBox keeps the drawing scalable.
   char size[96];
   std::snprintf(size, sizeof size, "<svg width=\"%.0fmm\" height=\"%.0fmm\"", figure.width_mm,
                 figure.height_mm);
@@ -111,6 +127,43 @@ std::string RenderGnuplotSvg(const GnuplotFigure& figure) {
   Check(root != std::string::npos, "report: gnuplot wrote no <svg> element");
   text.replace(root, 4, size);
   return text;
+}
+
+}  // namespace
+
+std::string RenderGnuplotSvg(const GnuplotFigure& figure) {
+  ScratchDir scratch;
+  const fs::path svg = scratch.path() / "figure.svg";
+  const std::string message = RunGnuplot(FigureScript(figure, svg), scratch.path());
+  Check(message.empty(), "report: gnuplot failed: " + message);
+  return ReadSvg(figure, svg);
+}
+
+std::vector<RenderedSvg> RenderGnuplotSvgs(const std::vector<const GnuplotFigure*>& figures) {
+  std::vector<RenderedSvg> out(figures.size());
+  if (figures.empty()) return out;
+  ScratchDir scratch;
+  auto svg_of = [&](std::size_t i) { return scratch.path() / ("figure" + std::to_string(i) + ".svg"); };
+  std::string script;
+  for (std::size_t i = 0; i < figures.size(); ++i) script += FigureScript(*figures[i], svg_of(i));
+  // One gnuplot for every figure (its start-up, ~0.1 s, was most of a report's time). When
+  // that fails, each figure alone, so a failure is told for the figure that caused it.
+  if (RunGnuplot(script, scratch.path()).empty()) {
+    try {
+      for (std::size_t i = 0; i < figures.size(); ++i) out[i].svg = ReadSvg(*figures[i], svg_of(i));
+      return out;
+    } catch (const Error&) {
+      // fall through: one at a time
+    }
+  }
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    try {
+      out[i] = {RenderGnuplotSvg(*figures[i]), ""};
+    } catch (const Error& e) {
+      out[i] = {"", e.what()};
+    }
+  }
+  return out;
 }
 
 std::string InlineSvg(const std::string& svg, const std::string& id_prefix) {

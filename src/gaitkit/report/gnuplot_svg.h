@@ -28,6 +28,13 @@ bool GnuplotAvailable();
 // (the viewBox keeps it scalable). Throws Error with gnuplot's message when it fails.
 std::string RenderGnuplotSvg(const GnuplotFigure& figure);
 
+// Many figures drawn by one gnuplot process (the same SVGs as one RenderGnuplotSvg each, at a
+// fraction of the start-up cost). Each result holds the SVG, or the error of that figure.
+struct RenderedSvg {
+  std::string svg, error;
+};
+std::vector<RenderedSvg> RenderGnuplotSvgs(const std::vector<const GnuplotFigure*>& figures);
+
 // The SVG made fit for inlining into HTML: no XML prolog, and every id (gnuplot writes the
 // same ids in every file) prefixed with `id_prefix` so figures on one page do not collide.
 std::string InlineSvg(const std::string& svg, const std::string& id_prefix);

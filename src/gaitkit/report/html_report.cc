@@ -303,6 +303,7 @@ TrialReport BuildTrialReport(const fs::path& dir) {
   for (auto family : {KinematicsFigures, EnergyFigures, QualityFigures}) {
     for (ReportFigure& f : family(t)) report.figures.push_back(std::move(f));
   }
+  DrawFigures(&report.figures);
   for (const ReportFigure& f : report.figures) {
     if (!f.Drawn()) report.notes.push_back("figure '" + f.title + "' left out: " + f.left_out);
   }

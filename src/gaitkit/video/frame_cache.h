@@ -1,7 +1,9 @@
 #pragma once
 
 // The frames decoded for tracking, kept (at the overlay's scale) for the overlay video, so
-// `gaitkit run` decodes its video once instead of twice. Memory is bounded: once the frames
+// `gaitkit run` decodes its video once instead of twice. `run` keeps them only for a reduced
+// overlay (see trial_run.cc: at full size the fresh memory costs more than decoding again).
+// Memory is bounded: once the frames
 // would need more than `budget_bytes`, the cache lets them all go and says so (`overflowed`),
 // and the overlay decodes the video again (slower, same output).
 
