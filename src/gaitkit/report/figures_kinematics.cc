@@ -62,9 +62,17 @@ GnuplotFigure AnglesFigure(const TrialFolder& t) {
     for (std::size_t r = 0; r < t.cycles->Rows(); ++r) {
       if (t.cycles->Text(r, "leg") != legs[l]) continue;
       std::vector<double> row = {t.cycles->Number(r, "cycle_percent")};
+      bool unobserved = false;  // a sample left out of the cycle (its frame was bridged)
       for (const char* j : {"hip", "knee", "ankle"}) {
         row.push_back(t.cycles->Number(r, std::string(j) + "_deg_mean"));
         row.push_back(t.cycles->Number(r, std::string(j) + "_deg_sd"));
+        unobserved = unobserved || !std::isfinite(row[row.size() - 2]);
+      }
+      // A blank row, not a row of NaNs: gnuplot breaks a line at either, but draws a
+      // filled SD band straight across NaNs, as if the gap had been observed.
+      if (unobserved) {
+        if (!rows.empty() && !rows.back().empty()) rows.emplace_back();
+        continue;
       }
       rows.push_back(row);
     }
