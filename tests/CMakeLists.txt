@@ -75,6 +75,7 @@ gaitkit_add_test(camera_test
   SOURCES camera/synthetic_views.cc camera/intrinsic_calibration_test.cc camera/real_data_test.cc
           camera/walking_plane_test.cc camera/board_test.cc camera/view_selection_test.cc
           camera/camera_and_plane_test.cc
+          camera/plane_scale_uncertainty_test.cc
   DEPS gaitkit::camera)
 gaitkit_add_test(calibrate_cli_test
   SOURCES cli/calibrate_cli_test.cc

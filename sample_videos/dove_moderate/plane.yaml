@@ -71,3 +71,4 @@ board: "checkerboard:9x6:20"
 image: "sample_videos/dove_moderate/plane_board.jpg"
 levelling_tilt_deg: 0.
 levelling_floor_shift_mm: 0.
+scale_relative_sd: 7.7608947834133452e-05

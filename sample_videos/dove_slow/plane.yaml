@@ -71,3 +71,4 @@ board: "checkerboard:9x6:20"
 image: "sample_videos/dove_slow/plane_board.jpg"
 levelling_tilt_deg: 0.
 levelling_floor_shift_mm: 0.
+scale_relative_sd: 6.9338562593621001e-05

@@ -71,3 +71,4 @@ board: "checkerboard:9x6:45"
 image: "sample_videos/robot_walk/plane_board.jpg"
 levelling_tilt_deg: 0.
 levelling_floor_shift_mm: 0.
+scale_relative_sd: 9.8389172816446181e-05

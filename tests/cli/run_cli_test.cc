@@ -177,6 +177,13 @@ TEST_P(RunEndToEndTest, MatchesTheTruth) {
       std::printf("  %s %s %.2f mm (truth %.2f, %+.2f %%)\n", leg.c_str(), segment.c_str(), fitted,
                   double(length), 100 * (fitted / double(length) - 1));
       EXPECT_LT(relative(fitted, length), 0.015) << leg << " " << segment;
+      // The calibration's share: the bundled planes come from a board view, so it is stated
+      // (issue 12), and each length carries it in proportion (0.005-0.01 % on these renders).
+      const double scale_sd = s["plane_scale_relative_sd"];
+      EXPECT_GT(scale_sd, 0);
+      EXPECT_LT(scale_sd, 0.002);
+      EXPECT_NEAR(double(s["link_lengths_calibration_sd_mm"][leg][segment]), fitted * scale_sd,
+                  1e-12 * fitted);
     }
   }
 }

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "gaitkit/camera/camera_file.h"
+#include "gaitkit/camera/plane_scale_uncertainty.h"
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
 
@@ -138,6 +139,7 @@ WalkingPlane EstimateWalkingPlane(const CameraModel& camera, const Board& board,
   plane.reprojection_rms_px = std::sqrt(sum / static_cast<double>(projected.size()));
   plane.reprojection_max_px = worst;
   plane.corners = static_cast<int>(projected.size());
+  plane.scale_relative_sd = PlaneScaleRelativeSd(camera, detection, rvec, tvec);
   plane.board_spec = board.Spec();
   plane.image = image;
   return plane;
@@ -256,6 +258,9 @@ std::string PlaneFileText(const WalkingPlane& plane) {
   fs << "image" << plane.image;
   fs << "levelling_tilt_deg" << plane.levelling_tilt_rad * 180 / M_PI;
   fs << "levelling_floor_shift_mm" << plane.levelling_floor_shift_m * 1e3;
+  // Written only when measured: a length in the plane is uncertain by this fraction from the
+  // board pose alone (the calibration's share of a link or stride length's uncertainty).
+  if (std::isfinite(plane.scale_relative_sd)) fs << "scale_relative_sd" << plane.scale_relative_sd;
   return fs.releaseAndGetString();
 }
 
@@ -298,6 +303,12 @@ WalkingPlane ReadPlaneFile(const std::string& path) {
     plane.image = static_cast<std::string>(fs["image"]);
     plane.levelling_tilt_rad = static_cast<double>(fs["levelling_tilt_deg"]) * M_PI / 180;
     plane.levelling_floor_shift_m = static_cast<double>(fs["levelling_floor_shift_mm"]) * 1e-3;
+    if (!fs["scale_relative_sd"].empty()) {
+      const double sd = static_cast<double>(fs["scale_relative_sd"]);
+      Check(std::isfinite(sd) && sd >= 0 && sd < 1,
+            path + ": scale_relative_sd must be a fraction in [0, 1), got " + std::to_string(sd));
+      plane.scale_relative_sd = sd;
+    }
   } catch (const cv::Exception& e) {
     throw Error(path + ": malformed plane file (" + e.err + ")");
   }
@@ -316,15 +327,22 @@ std::string FormatPlaneSummary(const WalkingPlane& plane) {
                             plane.PixelToPlane(centre - Eigen::Vector2d(0.5, 0)))
                                .norm() *
                            1e3;
+  char scale_text[96] = "";
+  if (std::isfinite(plane.scale_relative_sd)) {
+    std::snprintf(scale_text, sizeof scale_text,
+                  " (SD %.3f %%, from the board pose: every length in the plane shares it)",
+                  100 * plane.scale_relative_sd);
+  }
+  const std::string scale_sd = scale_text;
   std::snprintf(text, sizeof(text),
                 "board %s in %s: %d corners, reprojection RMS %.3f px (max %.3f px)\n"
                 "plane origin (board corner 0) at (%.1f, %.1f, %.1f) mm from the camera, "
                 "%.1f mm away\n"
                 "plane normal %.1f deg from the optical axis; %.3f mm per px at the image "
-                "centre\n",
+                "centre%s\n",
                 plane.board_spec.c_str(), plane.image.c_str(), plane.corners,
                 plane.reprojection_rms_px, plane.reprojection_max_px, o.x(), o.y(), o.z(), o.norm(),
-                obliquity_deg, mm_per_px);
+                obliquity_deg, mm_per_px, scale_sd.c_str());
   return text;
 }
 

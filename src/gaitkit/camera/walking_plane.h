@@ -8,6 +8,7 @@
 // X onto the floor line. Metres inside the library; plane.yaml stores mm.
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct WalkingPlane {
   std::string image;
   double levelling_tilt_rad = 0;       // rotation about Z applied by LevelWalkingPlane
   double levelling_floor_shift_m = 0;  // origin moved up by this to put the floor at Y = 0
+  // Relative SD of lengths measured in the plane, from the board pose's uncertainty
+  // (plane_scale_uncertainty.h); NaN when not measured (a scale bar, an older plane.yaml).
+  double scale_relative_sd = std::numeric_limits<double>::quiet_NaN();
 
   // The point of the plane parallel to the walking plane at `lateral_offset_m` (positive
   // toward the camera) that the pixel sees, as (X, Y) in the plane frame. Throws Error when

@@ -1,5 +1,6 @@
 #include "gaitkit/pipeline/trial_summary.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "gaitkit/camera/scale_plane.h"
@@ -75,6 +76,18 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
     const nlohmann::json lengths = LinkLengthsJson(subject, leg);
     s["link_lengths_mm"][leg.leg] = lengths["link_lengths_mm"];
     s["link_lengths_sd_mm"][leg.leg] = lengths["link_lengths_sd_mm"];
+  }
+  // The calibration's share of each length's uncertainty (plane.yaml's scale SD, from the
+  // board pose). It is common to every length of the trial, so unlike the fit's SD it does not
+  // shrink over frames or strides; null when the plane file does not state it.
+  const double scale_sd =
+      r.plane && std::isfinite(r.plane->scale_relative_sd) ? r.plane->scale_relative_sd : kNaN;
+  s["plane_scale_relative_sd"] = NumberOrNull(scale_sd);
+  for (const auto& [leg, links] : s["link_lengths_mm"].items()) {
+    for (const auto& [link, length] : links.items()) {
+      s["link_lengths_calibration_sd_mm"][leg][link] =
+          NumberOrNull(length.is_number() ? length.get<double>() * scale_sd : kNaN);
+    }
   }
   s["gait"] = GaitJson(gait);
   nlohmann::json bridged_share = nlohmann::json::object();
