@@ -94,6 +94,8 @@ TrialEnergy ComputeTrialEnergy(const Subject& subject, const TrialFit& fit,
     out.metabolic_power_w =
         MetabolicPowerW(subject.cost_coefficient_j_per_n, subject.WeightN(), contact_time_s);
     out.efficiency_percent = 100 * Efficiency(out.mechanical_power_w, out.metabolic_power_w);
+    if (const auto warning = ImplausibleMetabolicPower(out.metabolic_power_w, subject.mass_kg))
+      out.warnings.push_back(*warning);
   } else {
     out.metabolic_power_w = out.efficiency_percent = kNaN;
     out.warnings.push_back(
