@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -17,6 +18,7 @@ namespace gaitkit {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Contains;
 
 int ShortestInteriorRun(const std::vector<bool>& s) {
   int shortest = 1 << 30;
@@ -121,6 +123,61 @@ TEST(RobustGaitTest, ImplausibleStridesAreKeptOut) {
   EXPECT_EQ(steps.size(), 1u);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_THAT(warnings[0], HasSubstr("-514.0 mm is not positive"));
+}
+
+// Issue 12: a stride across a fall or across the end of walking is not a stride of the walk.
+// The hand-built 2.6 s walk (period 0.44 s, 182 mm strides at 414 mm/s, hip 100 mm up) gets
+// a fall (the hip at 30 mm for 0.1 s around t = 1.3 s) or a stop (the hip still from 1.2 to
+// 1.5 s); exactly the strides whose touchdown-to-touchdown spans the event are kept out, with
+// the reason, and the others stay. With the hip still throughout (a belt), nothing is.
+TEST(RobustGaitTest, StridesAcrossAFallOrAStopAreKeptOut) {
+  test::WalkSpec w;
+  w.duration_s = 2.6;
+  auto spans = [](const Stride& s, double t0, double t1) {
+    return s.touchdown_s < t1 && s.next_touchdown_s > t0;
+  };
+  const GaitAnalysis steady = AnalyseGait(test::BuildWalk(w), GaitOptions{});
+  ASSERT_GE(steady.strides.size(), 6u);
+  ASSERT_TRUE(steady.kept_out.empty());
+
+  GaitInput fall = test::BuildWalk(w);
+  for (LegTrack& leg : fall.legs) {
+    for (std::size_t k = 0; k < fall.time_s.size(); ++k)
+      if (std::abs(fall.time_s[k] - 1.3) <= 0.05) leg.hip_m[k].y() = 0.03;
+  }
+  const GaitAnalysis a = AnalyseGait(fall, GaitOptions{});
+  ASSERT_FALSE(a.kept_out.empty());
+  for (const Stride& s : a.kept_out) {
+    EXPECT_TRUE(spans(s, 1.25, 1.35)) << s.touchdown_s;
+    EXPECT_THAT(s.status, HasSubstr("across a fall: the hip dropped to 30 mm"));
+  }
+  for (const Stride& s : a.strides) EXPECT_FALSE(spans(s, 1.25, 1.35)) << s.touchdown_s;
+  EXPECT_EQ(a.strides.size() + a.kept_out.size(), steady.strides.size());
+  EXPECT_THAT(a.warnings, Contains(HasSubstr("across a fall")));
+
+  GaitInput stop = test::BuildWalk(w);
+  const double v = w.stride_m / w.period_s;
+  for (LegTrack& leg : stop.legs) {
+    for (std::size_t k = 0; k < stop.time_s.size(); ++k) {
+      const double t = stop.time_s[k];
+      leg.hip_m[k].x() -= v * std::clamp(t - 1.2, 0.0, 0.3);  // still from 1.2 to 1.5 s
+    }
+  }
+  const GaitAnalysis b = AnalyseGait(stop, GaitOptions{});
+  ASSERT_FALSE(b.kept_out.empty());
+  for (const Stride& s : b.kept_out) {
+    EXPECT_TRUE(spans(s, 1.2, 1.5)) << s.touchdown_s;
+    EXPECT_THAT(s.status, HasSubstr("across a stop"));
+  }
+  EXPECT_THAT(b.warnings, Contains(HasSubstr("across a stop")));
+
+  GaitInput belt = test::BuildWalk(w);
+  for (LegTrack& leg : belt.legs) {
+    for (Eigen::Vector2d& hip : leg.hip_m) hip.x() = 0.0;
+  }
+  const GaitAnalysis c = AnalyseGait(belt, GaitOptions{});
+  EXPECT_TRUE(c.kept_out.empty());
+  EXPECT_EQ(c.strides.size(), steady.strides.size());
 }
 
 // A stride 6 % off in a very regular walk (MAD near zero) is kept out; in a walk that varies

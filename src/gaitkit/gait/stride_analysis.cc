@@ -479,6 +479,8 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   for (int d : dropped) out.dropped_strides += d;
   std::vector<std::string> names;
   for (const LegTrack& leg : input.legs) names.push_back(leg.name);
+  CheckStridesAgainstBody(names, input.time_s, out.hip_m, input.right_to_left ? -1.0 : 1.0,
+                          options.plausibility, &out.strides, &out.kept_out, &out.warnings);
   CheckStrides(names, options.contact.min_phase_s, options.plausibility, &out.strides,
                &out.kept_out, &out.warnings);
   Steps(input, options, phases, clip, &out);

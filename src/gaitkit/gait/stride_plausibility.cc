@@ -2,6 +2,7 @@
 
 #include "gaitkit/gait/stride_analysis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -30,6 +31,67 @@ std::string Percent(double fraction) {
 void PlausibilityOptions::Check() const {
   gaitkit::Check(outlier_mad > 0 && min_outlier_fraction >= 0 && flag_fraction > 0,
                  "stride plausibility: expected outlier_mad > 0, fractions >= 0");
+}
+
+void CheckStridesAgainstBody(const std::vector<std::string>& legs,
+                             const std::vector<double>& time_s,
+                             const std::vector<Eigen::Vector2d>& hip_m, double forward,
+                             const PlausibilityOptions& options, std::vector<Stride>* strides,
+                             std::vector<Stride>* kept_out, std::vector<std::string>* warnings) {
+  options.Check();
+  const int n = static_cast<int>(std::min(time_s.size(), hip_m.size()));
+  if (strides->empty() || n < 3) return;
+  std::vector<double> heights, velocities;
+  for (int k = 0; k < n; ++k) heights.push_back(hip_m[k].y());
+  for (const Stride& s : *strides) velocities.push_back(s.velocity_m_s);
+  const double median_height = Median(heights), median_velocity = Median(velocities);
+  // The hip's own pace over the clip, to tell overground (it keeps pace with the strides)
+  // from a belt (it stands still while the strides are the belt's).
+  const double hip_velocity =
+      forward * (hip_m[n - 1].x() - hip_m[0].x()) / (time_s[n - 1] - time_s[0]);
+  const bool overground = median_velocity > 0 && hip_velocity > 0.5 * median_velocity;
+  std::vector<Stride> kept;
+  for (Stride& s : *strides) {
+    int first = 0, last = n - 1;
+    while (first < n - 1 && time_s[first] < s.touchdown_s) ++first;
+    while (last > first && time_s[last] > s.next_touchdown_s) --last;
+    std::string why;
+    double lowest = 1e300;
+    for (int k = first; k <= last; ++k) lowest = std::min(lowest, hip_m[k].y());
+    if (median_height > 0 && lowest < options.fall_height_fraction * median_height) {
+      char b[160];
+      std::snprintf(b, sizeof b, "across a fall: the hip dropped to %.0f mm, %s of its median %.0f mm",
+                    lowest * kMToMm, Percent(lowest / median_height).c_str(),
+                    median_height * kMToMm);
+      why = b;
+    } else if (overground && last > first) {
+      // The slowest forward pace over any quarter of the stride (at least 2 frames).
+      const double window_s = std::max(0.25 * s.duration_s, 2 * (time_s[1] - time_s[0]));
+      double slowest = 1e300;
+      for (int a = first, b = first; a <= last; ++a) {
+        while (b < last && time_s[b] - time_s[a] < window_s) ++b;
+        if (time_s[b] - time_s[a] < 0.5 * window_s) break;
+        slowest = std::min(slowest, forward * (hip_m[b].x() - hip_m[a].x()) / (time_s[b] - time_s[a]));
+      }
+      if (slowest < options.stop_speed_fraction * median_velocity) {
+        char b[200];
+        std::snprintf(b, sizeof b,
+                      "across a stop: the hip moved forward at %.0f mm/s over a quarter of it, "
+                      "%s of the walk's %.0f mm/s",
+                      slowest * kMToMm, Percent(slowest / median_velocity).c_str(),
+                      median_velocity * kMToMm);
+        why = b;
+      }
+    }
+    if (why.empty()) {
+      kept.push_back(s);
+      continue;
+    }
+    s.status = "refused: " + why;
+    warnings->push_back(Describe(legs, s) + " kept out of the means: " + why);
+    kept_out->push_back(s);
+  }
+  *strides = std::move(kept);
 }
 
 void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,

@@ -15,8 +15,10 @@
 //    warned about: no stride can be off by more than 5 % without a warning.
 // With fewer than 3 strides there is no robust centre: two strides that differ by more than
 // `flag_fraction` of their mean are warned about.
+// Strides across a fall or a stop of the body are kept out (CheckStridesAgainstBody).
 // Steps: a step of zero or negative length (the feet did not pass each other) is refused.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,12 @@ struct PlausibilityOptions {
   double outlier_mad = 4;
   double min_outlier_fraction = 0.05;
   double flag_fraction = 0.05;
+  // A stride across a fall: the hip drops below this share of the trial's median hip height.
+  double fall_height_fraction = 0.6;
+  // A stride across a stop (the end of walking, a pause): over a quarter of the stride, the
+  // hip's forward speed falls below this share of the trial's median stride velocity. Only
+  // overground, where the hip keeps pace with the feet (on a belt it stands still).
+  double stop_speed_fraction = 0.25;
   void Check() const;
 };
 
@@ -37,6 +45,15 @@ struct PlausibilityOptions {
 void CheckStrides(const std::vector<std::string>& leg_names, double min_phase_s,
                   const PlausibilityOptions& options, std::vector<Stride>* strides,
                   std::vector<Stride>* kept_out, std::vector<std::string>* warnings);
+
+// Keeps out the strides during which the body fell or stopped (issue 12: such a stride is not
+// a stride of the walk, whatever its length): `hip_m` is the levelled hip path (Y the height
+// above the floor) at `time_s`, `forward` +1 or -1 the direction of travel along X.
+void CheckStridesAgainstBody(const std::vector<std::string>& leg_names,
+                             const std::vector<double>& time_s,
+                             const std::vector<Eigen::Vector2d>& hip_m, double forward,
+                             const PlausibilityOptions& options, std::vector<Stride>* strides,
+                             std::vector<Stride>* kept_out, std::vector<std::string>* warnings);
 
 // Removes steps of zero or negative length, with a warning.
 void CheckSteps(const std::vector<std::string>& leg_names, std::vector<Step>* steps,
