@@ -19,9 +19,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "gaitkit/config/stage_models.h"
 #include "gaitkit/camera/camera_file.h"
 #include "gaitkit/pipeline/synth_run.h"
-#include "gaitkit/pipeline/track_run.h"
+#include "gaitkit/track/track_video.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/track/tag_marker_tracker.h"
 
@@ -61,7 +62,8 @@ void TrackVersusDecode(benchmark::State& state, const gaitkit::Subject& subject,
     const auto t1 = Clock::now();
     const double c1 = ProcessCpuS();
     gaitkit::TrackReport report;
-    benchmark::DoNotOptimize(gaitkit::TrackVideo(subject, plane, video, &report));
+    benchmark::DoNotOptimize(
+        gaitkit::TrackVideo(gaitkit::TrackModelOf(subject), plane, video, &report));
     const auto t2 = Clock::now();
     const double c2 = ProcessCpuS();
     decode_cpu_s += c1 - c0;

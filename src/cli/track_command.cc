@@ -7,7 +7,6 @@
 #include "cli/command.h"
 #include "gaitkit/io/marker_source.h"
 #include "gaitkit/pipeline/stage_runs.h"
-#include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/util/error.h"
 
 namespace gaitkit::cli {

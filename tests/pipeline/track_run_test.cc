@@ -1,7 +1,7 @@
 // gaitkit track on the bundled dove samples, against their truth, with the walking plane
 // taken from the truth (so plane millimetres compare directly).
 
-#include "gaitkit/pipeline/track_run.h"
+#include "gaitkit/track/track_video.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "gaitkit/config/stage_models.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
@@ -36,8 +37,9 @@ fs::path SampleDir(const std::string& sample) {
 void ExpectTrackingTargets(const std::string& sample, int allowed_partial_off) {
   const Subject dove = LoadSubject(DefaultDoveSubjectPath());
   TrackReport report;
-  const std::vector<MarkerRow> rows = TrackVideo(dove, testing::TruthPlane(SampleDir(sample)),
-                                                 SampleDir(sample) / "video.mp4", &report);
+  const std::vector<MarkerRow> rows =
+      TrackVideo(TrackModelOf(dove), testing::TruthPlane(SampleDir(sample)),
+                 SampleDir(sample) / "video.mp4", &report);
   EXPECT_EQ(report.frames_read, report.frames_expected);
   testing::ExpectOnlyHiddenMarkerWarnings(report.warnings, SampleDir(sample) / "truth_markers.csv");
   const testing::TrackScore s =
@@ -80,7 +82,7 @@ TEST(TrackRunTest, BadVideosGetClearErrors) {
     std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   }
   try {
-    TrackVideo(dove, plane, truncated, &report);
+    TrackVideo(TrackModelOf(dove), plane, truncated, &report);
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("gaitkit_truncated.mp4"));
@@ -89,12 +91,12 @@ TEST(TrackRunTest, BadVideosGetClearErrors) {
   WalkingPlane other = plane;
   other.camera.width_px = 640;
   try {
-    TrackVideo(dove, other, SampleDir("dove_slow") / "video.mp4", &report);
+    TrackVideo(TrackModelOf(dove), other, SampleDir("dove_slow") / "video.mp4", &report);
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("wrong calibration"));
   }
-  EXPECT_THROW(TrackVideo(dove, plane, "/nonexistent/video.mp4", &report), Error);
+  EXPECT_THROW(TrackVideo(TrackModelOf(dove), plane, "/nonexistent/video.mp4", &report), Error);
 }
 
 }  // namespace

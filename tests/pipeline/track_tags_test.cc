@@ -14,11 +14,12 @@
 #include <opencv2/videoio.hpp>
 #include <set>
 
+#include "gaitkit/config/stage_models.h"
 #include "gaitkit/camera/board.h"
 #include "gaitkit/detect/tag_detection.h"
 #include "gaitkit/pipeline/synth_run.h"
 #include "gaitkit/pipeline/stage_runs.h"
-#include "gaitkit/pipeline/track_run.h"
+#include "gaitkit/track/track_video.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
@@ -113,7 +114,7 @@ TEST(TrackTagsTest, RobotWalkMeetsTheTrackingTargets) {
   const nlohmann::json truth = Truth();
   TrackReport report;
   const std::vector<MarkerRow> rows =
-      TrackVideo(robot, TruthWalkingPlane(truth), RobotDir() / "video.mp4", &report);
+      TrackVideo(TrackModelOf(robot), TruthWalkingPlane(truth), RobotDir() / "video.mp4", &report);
   EXPECT_EQ(report.frames_read, report.frames_expected);
   ASSERT_EQ(rows.size(), robot.markers.size() * report.frames_read);
   const TagScores s = Score(rows, Eigen::Vector2d::Zero());
@@ -193,7 +194,8 @@ TEST(TrackTagsTest, RobotWalkOnTheCalibratedPlaneIsOffsetByTheBoardCorner) {
   const WalkingPlane plane = CalibrateWalkingPlane(TruthCamera(truth), "truth.json", board,
                                                    (RobotDir() / "plane_board.jpg").string());
   TrackReport report;
-  const std::vector<MarkerRow> rows = TrackVideo(robot, plane, RobotDir() / "video.mp4", &report);
+  const std::vector<MarkerRow> rows =
+      TrackVideo(TrackModelOf(robot), plane, RobotDir() / "video.mp4", &report);
   const Eigen::Vector2d origin(truth["plane_board"]["corner0_in_plane_mm"][0],
                                truth["plane_board"]["corner0_in_plane_mm"][1]);
   const TagScores s = Score(rows, origin);
@@ -223,7 +225,7 @@ TEST(TrackTagsTest, MixedSubjectTracksTagsAndDotsAndWritesTheAngleColumn) {
   const WalkingPlane plane = TruthWalkingPlane(Truth());
   TrackReport report;
   const std::vector<MarkerRow> tags_only =
-      TrackVideo(robot, plane, RobotDir() / "video.mp4", &report);
+      TrackVideo(TrackModelOf(robot), plane, RobotDir() / "video.mp4", &report);
   const fs::path out = gaitkit::testing::TempDir("track_tags_mixed") / "out";
   fs::remove_all(out);
   const TrackReport mixed_report = RunTrack(mixed, plane, RobotDir() / "video.mp4", out, false);
@@ -260,7 +262,7 @@ TEST(TrackTagsTest, UnsupportedTagFamilyNamesTheMarkerAndTheFamilies) {
   robot.markers[2].tag->family = "tagStandard41h12";
   TrackReport report;
   try {
-    TrackVideo(robot, TruthWalkingPlane(Truth()), RobotDir() / "video.mp4", &report);
+    TrackVideo(TrackModelOf(robot), TruthWalkingPlane(Truth()), RobotDir() / "video.mp4", &report);
     FAIL() << "expected an Error";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("robot.yaml"));
@@ -292,7 +294,7 @@ TEST(TrackTagsTest, TheSameTagOnTwoMarkersIsRefused) {
   robot.markers[5].tag->id = robot.markers[4].tag->id;
   TrackReport report;
   try {
-    TrackVideo(robot, TruthWalkingPlane(Truth()), RobotDir() / "video.mp4", &report);
+    TrackVideo(TrackModelOf(robot), TruthWalkingPlane(Truth()), RobotDir() / "video.mp4", &report);
     FAIL() << "expected an Error";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr(robot.markers[5].name));

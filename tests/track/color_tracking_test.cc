@@ -13,10 +13,11 @@
 #include <random>
 
 #include "cli/run_gaitkit.h"
+#include "gaitkit/config/stage_models.h"
 #include "gaitkit/config/scene_config.h"
 #include "gaitkit/pipeline/synth_run.h"
 #include "gaitkit/pipeline/stage_runs.h"
-#include "gaitkit/pipeline/track_run.h"
+#include "gaitkit/track/track_video.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "track/color_truth.h"
@@ -139,8 +140,8 @@ const RenderedScene& TinyScene() {
 // partly hidden marker within 1 px or reported with confidence < 0.5.
 void ExpectTargets(const RenderedScene& r) {
   TrackReport report;
-  const std::vector<MarkerRow> rows =
-      TrackVideo(r.scene.subject, testing::TruthPlane(r.dir), r.dir / "video.mp4", &report);
+  const std::vector<MarkerRow> rows = TrackVideo(
+      TrackModelOf(r.scene.subject), testing::TruthPlane(r.dir), r.dir / "video.mp4", &report);
   EXPECT_EQ(report.frames_read, r.scene.scene.NumFrames());
   testing::ExpectOnlyHiddenMarkerWarnings(report.warnings, r.dir / "truth_markers.csv");
   const testing::TrackScore s = testing::ScoreTracking(rows, r.dir / "truth_markers.csv");
@@ -184,7 +185,7 @@ TEST(ColorTrackingTest, NotAVideoIsAnErrorNamingTheFile) {
   TrackReport report;
   for (const char* name : {"noise.mp4", "notes.avi"}) {
     try {
-      TrackVideo(r.scene.subject, plane, dir / name, &report);
+      TrackVideo(TrackModelOf(r.scene.subject), plane, dir / name, &report);
       FAIL() << name;
     } catch (const Error& e) {
       EXPECT_THAT(e.what(), HasSubstr(name));
@@ -202,7 +203,7 @@ TEST(ColorTrackingTest, OtherResolutionThanTheCalibrationIsAnError) {
   plane.camera.width_px = 1280, plane.camera.height_px = 720;
   TrackReport report;
   try {
-    TrackVideo(r.scene.subject, plane, r.dir / "video.mp4", &report);
+    TrackVideo(TrackModelOf(r.scene.subject), plane, r.dir / "video.mp4", &report);
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("video.mp4: frames are 320x180 px but the calibration is for "
@@ -262,8 +263,8 @@ TEST(ColorTrackingTest, TruncatedVideoKeepsWhatWasRead) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   std::ofstream(dir / "cut.avi", std::ios::binary) << bytes.substr(0, bytes.size() * 6 / 10);
   TrackReport report;
-  const std::vector<MarkerRow> rows =
-      TrackVideo(r.scene.subject, testing::TruthPlane(r.dir), dir / "cut.avi", &report);
+  const std::vector<MarkerRow> rows = TrackVideo(
+      TrackModelOf(r.scene.subject), testing::TruthPlane(r.dir), dir / "cut.avi", &report);
   EXPECT_EQ(report.frames_expected, 26);
   // 60 % of the bytes hold 15 of the 26 frames (their JPEGs are about the same size); one
   // frame either way for the cut falling inside a frame and the container's overhead.
@@ -291,7 +292,7 @@ TEST(ColorTrackingTest, TruncatedVideoKeepsWhatWasRead) {
   // FFmpeg decodes the JPEG the cut runs through as far as it goes (as the warning says).
   TrackReport whole_report;
   const std::vector<MarkerRow> whole_rows =
-      TrackVideo(r.scene.subject, testing::TruthPlane(r.dir), whole, &whole_report);
+      TrackVideo(TrackModelOf(r.scene.subject), testing::TruthPlane(r.dir), whole, &whole_report);
   ASSERT_GE(whole_rows.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].frame, whole_rows[i].frame);

@@ -26,4 +26,16 @@ TrialFitModel TrialFitModelOf(const Subject& subject) {
   return model;
 }
 
+TrackModel TrackModelOf(const Subject& subject) {
+  TrackModel model;
+  model.source = subject.file;
+  model.markers = subject.markers;
+  for (const MarkerSpec& m : subject.markers) {
+    model.lateral_offset_m.push_back(MarkerLateralOffsetM(subject, m));
+  }
+  model.chain = subject.chain;
+  model.apriltag = subject.apriltag;
+  return model;
+}
+
 }  // namespace gaitkit

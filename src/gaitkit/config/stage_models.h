@@ -8,6 +8,7 @@
 
 #include "gaitkit/config/subject.h"
 #include "gaitkit/fit/trial_fit.h"
+#include "gaitkit/track/track_video.h"
 
 namespace gaitkit {
 
@@ -16,5 +17,9 @@ namespace gaitkit {
 std::vector<std::string> LinkNames(const Subject& subject);
 
 TrialFitModel TrialFitModelOf(const Subject& subject);
+
+// The markers, their lateral offsets (MarkerLateralOffsetM), the chain and the tag detector
+// settings the frame loop needs.
+TrackModel TrackModelOf(const Subject& subject);
 
 }  // namespace gaitkit

@@ -4,7 +4,6 @@ gaitkit_add_library(pipeline
     output_registry.cc
     stage_runs.cc
     synth_run.cc
-    track_run.cc
     treadmill_summary.cc
     trial_energy.cc
     trial_run.cc

@@ -9,6 +9,7 @@
 #include "gaitkit/io/mot_writer.h"
 #include "gaitkit/io/trc_writer.h"
 #include "gaitkit/pipeline/gait_tables.h"
+#include "gaitkit/pipeline/trial_summary.h"
 #include "gaitkit/report/html_report.h"
 #include "gaitkit/report/overlay_video.h"
 #include "gaitkit/util/error.h"

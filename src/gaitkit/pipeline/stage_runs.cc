@@ -1,5 +1,6 @@
 #include "gaitkit/pipeline/stage_runs.h"
 
+#include "gaitkit/config/stage_models.h"
 #include "gaitkit/pipeline/gait_tables.h"
 #include "gaitkit/pipeline/output_registry.h"
 
@@ -16,7 +17,7 @@ TrackReport RunTrack(const Subject& subject, const WalkingPlane& plane,
   const std::vector<const OutputFile*> outputs =
       OutputsFor(results, OutputStage::kTrack, OutputStage::kTrack);
   CheckOutputsFree(outputs, out_dir, force);
-  results.markers = TrackVideo(subject, plane, video, &*results.track);
+  results.markers = TrackVideo(TrackModelOf(subject), plane, video, &*results.track);
   WriteOutputs(results, outputs, out_dir, force);
   return *results.track;
 }

@@ -14,8 +14,8 @@
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/io/trial_tables.h"
 #include "gaitkit/io/marker_source.h"
-#include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/pipeline/trial_fit.h"
+#include "gaitkit/track/track_video.h"
 
 namespace gaitkit {
 

@@ -13,10 +13,10 @@
 #include "gaitkit/config/subject.h"
 #include "gaitkit/gait/stride_analysis.h"
 #include "gaitkit/io/trial_tables.h"
-#include "gaitkit/pipeline/track_run.h"
 #include "gaitkit/pipeline/trial_energy.h"
 #include "gaitkit/pipeline/trial_fit.h"
 #include "gaitkit/report/overlay_video.h"
+#include "gaitkit/track/track_video.h"
 
 namespace gaitkit {
 

@@ -14,6 +14,7 @@
 #include "gaitkit/pipeline/output_registry.h"
 #include "gaitkit/pipeline/trial_summary.h"
 #include "gaitkit/camera/scale_plane.h"
+#include "gaitkit/config/stage_models.h"
 #include "gaitkit/config/trial_config.h"
 #include "gaitkit/pipeline/treadmill_summary.h"
 #include "gaitkit/util/error.h"
@@ -77,10 +78,10 @@ RunResult RunTrial(const RunOptions& options) {
   if (from_video && options.overlay)
     frames.emplace(options.overlay_scale, options.overlay_cache_bytes);
   if (from_video) {
-    results.markers = TrackVideo(
-        subject, *results.plane, options.video, &*results.track,
-        frames ? FrameCallback([&](int f, const cv::Mat& bgr) { frames->Add(f, bgr); })
-               : FrameCallback());
+    results.markers =
+        TrackVideo(TrackModelOf(subject), *results.plane, options.video, &*results.track,
+                   frames ? FrameCallback([&](int f, const cv::Mat& bgr) { frames->Add(f, bgr); })
+                          : FrameCallback());
     tracked_fraction = results.track->tracked_fraction;
     warnings.insert(warnings.end(), results.track->warnings.begin(),
                     results.track->warnings.end());

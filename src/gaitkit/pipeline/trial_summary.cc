@@ -128,4 +128,13 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
   return s;
 }
 
+nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& report) {
+  return {{"video", video.string()},
+          {"fps", report.fps},
+          {"frames_read", report.frames_read},
+          {"frames_expected", report.frames_expected},
+          {"tracked_fraction", report.tracked_fraction},
+          {"warnings", report.warnings}};
+}
+
 }  // namespace gaitkit

@@ -25,6 +25,9 @@ std::vector<std::string> TrialQualityWarnings(const Subject& subject, double tra
 
 // The summary object; `results` must hold the fit, gait and energy stages (and the track
 // stage for a video). `warnings` are all of the trial's, in stage order.
+// track.json: the report of a tracking run.
+nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& report);
+
 nlohmann::json TrialSummaryJson(const TrialResults& results, const SummarySources& sources,
                                 double tracked_fraction,
                                 const std::vector<std::string>& warnings);

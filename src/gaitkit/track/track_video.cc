@@ -1,9 +1,8 @@
-#include "gaitkit/pipeline/track_run.h"
+#include "gaitkit/track/track_video.h"
 
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 #include <optional>
 #include <sstream>
@@ -34,7 +33,7 @@ double PlaneScale(const WalkingPlane& plane) {
 
 }  // namespace
 
-std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& plane,
+std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& plane,
                                   const std::filesystem::path& video, TrackReport* report,
                                   const FrameCallback& on_frame) {
   Check(std::filesystem::exists(video), video.string() + ": file not found");
@@ -54,17 +53,19 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
   // map each tracker's markers back to the subject's order.
   std::vector<MarkerSpec> colour_markers, tag_markers;
   std::vector<int> colour_index, tag_index;
-  for (int i = 0; i < static_cast<int>(subject.markers.size()); ++i) {
-    const MarkerSpec& m = subject.markers[i];
+  Check(model.lateral_offset_m.size() == model.markers.size(),
+        model.source + ": one lateral offset per marker is needed");
+  for (int i = 0; i < static_cast<int>(model.markers.size()); ++i) {
+    const MarkerSpec& m = model.markers[i];
     if (m.tag) {
       tag_markers.push_back(m), tag_index.push_back(i);
     } else {
       Check(m.color.has_value(),
-            subject.file + ": marker '" + m.name + "' has neither a colour rule nor a tag");
+            model.source + ": marker '" + m.name + "' has neither a colour rule nor a tag");
       colour_markers.push_back(m), colour_index.push_back(i);
     }
   }
-  const std::vector<MarkerSpec>& markers = subject.markers;
+  const std::vector<MarkerSpec>& markers = model.markers;
   std::optional<ColorMarkerTracker> colour_tracker;
   if (!colour_markers.empty()) {
     // Neighbouring joint centres on one leg are a link length apart.
@@ -75,7 +76,7 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
         const MarkerSpec &a = colour_markers[i], &b = colour_markers[j];
         if (a.leg != b.leg || !a.offset_m.isZero() || !b.offset_m.isZero()) continue;
         const int lo = std::min(a.frame, b.frame), hi = std::max(a.frame, b.frame);
-        if (hi == lo + 1 && lo > 0) links[i][j] = subject.chain.LinkLength(lo);
+        if (hi == lo + 1 && lo > 0) links[i][j] = model.chain.LinkLength(lo);
       }
     }
     ColorTrackerOptions options;
@@ -86,18 +87,16 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
   std::unique_ptr<TagMarkerTracker> tag_tracker;
   if (!tag_markers.empty()) {
     TagTrackerOptions options;
-    options.detector = subject.apriltag;
+    options.detector = model.apriltag;
     options.px_per_m = PlaneScale(plane);
     options.fps = report->fps;
     try {
-      tag_tracker = std::make_unique<TagMarkerTracker>(tag_markers, subject.chain, options);
+      tag_tracker = std::make_unique<TagMarkerTracker>(tag_markers, model.chain, options);
     } catch (const Error& e) {
-      throw Error(subject.file + ": " + e.what());
+      throw Error(model.source + ": " + e.what());
     }
   }
-  std::vector<double> offset(markers.size(), 0);
-  for (std::size_t i = 0; i < markers.size(); ++i)
-    offset[i] = MarkerLateralOffsetM(subject, markers[i]);
+  const std::vector<double>& offset = model.lateral_offset_m;
 
   std::vector<MarkerRow> rows;
   Progress progress("track " + video.filename().string(), report->frames_expected);
@@ -173,7 +172,7 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
         std::to_string(report->frames_read) + " frames (looked for hue " + FormatNumber(c.hue) +
         " ± " + FormatNumber(c.hue_tol) + ", saturation >= " + FormatNumber(c.sat_min) +
         ", value >= " + FormatNumber(c.val_min) + " in OpenCV HSV, hue 0-180)";
-    Check(offset[i] < 0, message + ": check its color rule in " + subject.file);
+    Check(offset[i] < 0, message + ": check its color rule in " + model.source);
     report->warnings.push_back(message + "; it is on the far leg, so perhaps hidden throughout");
   }
   // Frames a colour marker was left out as ambiguous (two candidates of its colour fitting
@@ -189,7 +188,7 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
           std::to_string(ambiguous[k]) + " frames (" + FormatNumber(100 * share) +
           " %) where two blobs of its colour fitted its motion and links equally: a similar "
           "colour is near it (background or another marker); its colour rule in " +
-          subject.file + " may be too wide");
+          model.source + " may be too wide");
     }
   }
   if (report->frames_expected > 0 && report->frames_read < report->frames_expected) {
@@ -202,19 +201,10 @@ std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& pl
   }
   report->tracked_fraction = rows.empty() ? 0.0 : double(visible) / rows.size();
   // Nothing found at all is a wrong subject file (or video), not a trial with gaps.
-  Check(visible > 0, video.string() + ": no marker of " + subject.file + " was found in any of the " +
-                         std::to_string(report->frames_read) +
+  Check(visible > 0, video.string() + ": no marker of " + model.source +
+                         " was found in any of the " + std::to_string(report->frames_read) +
                          " frames; expected the subject file that matches this video's markers");
   return rows;
-}
-
-nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& report) {
-  return {{"video", video.string()},
-          {"fps", report.fps},
-          {"frames_read", report.frames_read},
-          {"frames_expected", report.frames_expected},
-          {"tracked_fraction", report.tracked_fraction},
-          {"warnings", report.warnings}};
 }
 
 }  // namespace gaitkit

@@ -1,22 +1,34 @@
 #pragma once
 
-// `gaitkit track`: the subject's markers (coloured dots, AprilTags, or both) followed through
-// a video, written as markers.csv (pixels and walking-plane millimetres at each leg's lateral
-// offset; for a tag also its orientation, angle_deg) with a track.json report of frames read,
-// frames missing and warnings. Frames are streamed.
+// The track stage's frame loop: the subject's markers (coloured dots, AprilTags, or both)
+// followed through a video, each frame's tracked pixels mapped to walking-plane millimetres
+// at each marker's lateral offset (for a tag also its orientation, angle_deg), with a report
+// of frames read, frames missing and warnings. Frames are streamed. What it needs of the
+// subject file comes as a plain TrackModel (config/stage_models.h builds it), so this layer
+// need not know the Subject.
 
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "gaitkit/camera/apriltag_detector.h"
 #include "gaitkit/camera/walking_plane.h"
-#include "gaitkit/config/subject.h"
-#include "gaitkit/io/trial_tables.h"
+#include "gaitkit/geometry/dh_chain.h"
+#include "gaitkit/geometry/marker_set.h"
+#include "gaitkit/track/marker_row.h"
 
 namespace gaitkit {
+
+struct TrackModel {
+  std::string source;  // the subject file, named in messages
+  std::vector<MarkerSpec> markers;
+  // Per marker: its depth from the calibrated plane, m, positive toward the camera.
+  std::vector<double> lateral_offset_m;
+  DhChain chain;             // link lengths: neighbouring joint dots are one link apart
+  AprilTagOptions apriltag;  // the tag detector's settings
+};
 
 struct TrackReport {
   int frames_read = 0;
@@ -35,11 +47,8 @@ struct TrackReport {
 // a warning. Frames are decoded on their own thread (video/frame_reader.h); `on_frame`, when
 // given, sees each decoded frame after it is tracked (e.g. to keep it for the overlay).
 using FrameCallback = std::function<void(int frame, const cv::Mat& bgr)>;
-std::vector<MarkerRow> TrackVideo(const Subject& subject, const WalkingPlane& plane,
+std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& plane,
                                   const std::filesystem::path& video, TrackReport* report,
                                   const FrameCallback& on_frame = {});
-
-// track.json: the report of a tracking run.
-nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& report);
 
 }  // namespace gaitkit
