@@ -12,17 +12,14 @@
 
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 
 namespace gaitkit {
 namespace {
 
 constexpr double kPointsPerMm = 72.0 / 25.4;
 
-std::string Number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.4f", value);
-  return buffer;
-}
+std::string Number(double value) { return FormatFixed(value, 4); }
 
 // PNG's pHYs chunk (pixels per metre), inserted after IHDR, so image viewers and print dialogs
 // know the intended size. OpenCV's encoder does not write it.

@@ -6,16 +6,11 @@
 #include <sstream>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 namespace {
-
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
 
 }  // namespace
 
@@ -117,9 +112,9 @@ IntrinsicCalibration CalibrateIntrinsics(const Board& board,
     for (std::size_t i : index) {
       if (result.views[i].rms_px > limit) {
         result.views[i].used = false;
-        result.views[i].dropped_because = "outlier: RMS " + Format("%.3f", result.views[i].rms_px) +
-                                          " px > " + Format("%.1f", options.outlier_factor) +
-                                          " x median " + Format("%.3f", median) + " px";
+        result.views[i].dropped_because = "outlier: RMS " + FormatFixed(result.views[i].rms_px, 3) +
+                                          " px > " + FormatFixed(options.outlier_factor, 1) +
+                                          " x median " + FormatFixed(median, 3) + " px";
         dropped = true;
       }
     }

@@ -5,16 +5,11 @@
 #include <cstdio>
 #include <tuple>
 
+#include "gaitkit/util/csv_writer.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
 namespace {
-
-std::string Fixed(double v, int decimals) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
-}
 
 // The whole stride (kept or kept out) of leg `leg` that has an event at time t.
 const Stride* StrideAt(const GaitAnalysis& a, int leg, double t, bool touchdown) {
@@ -37,7 +32,7 @@ const Stride* StrideAt(const GaitAnalysis& a, int leg, double t, bool touchdown)
 }  // namespace
 
 std::string EventsCsv(const GaitAnalysis& a) {
-  std::string out = std::string(kEventsCsvHeader) + "\n";
+  CsvWriter csv(kEventsCsvHeader);
   for (std::size_t l = 0; l < a.legs.size(); ++l) {
     const LegGait& g = a.legs[l];
     const ContactEvents& c = g.contacts;
@@ -56,22 +51,23 @@ std::string EventsCsv(const GaitAnalysis& a) {
     std::sort(events.begin(), events.end());
     for (const auto& [t, touchdown, refined] : events) {
       const Stride* s = StrideAt(a, static_cast<int>(l), t, touchdown);
-      out += g.name + "," + (touchdown ? "touchdown" : "liftoff") + "," + Fixed(t, 5) + "," +
-             (refined ? "height_refined" : "speed_threshold") + "," +
-             (s ? std::to_string(s->index) : "") + "," + (s ? s->status : "partial") + "\n";
+      csv.Text(g.name).Text(touchdown ? "touchdown" : "liftoff").Fixed(t, 5);
+      csv.Text(refined ? "height_refined" : "speed_threshold");
+      s ? csv.Int(s->index) : csv.Empty();
+      csv.Text(s ? s->status : "partial").EndRow();
     }
   }
-  return out;
+  return csv.Take();
 }
 
 std::string StepsCsv(const GaitAnalysis& a) {
-  std::string out = std::string(kStepsCsvHeader) + "\n";
+  CsvWriter csv(kStepsCsvHeader);
   for (const Step& s : a.steps) {
-    out += a.legs[s.from_leg].name + "," + a.legs[s.to_leg].name + "," +
-           Fixed(s.from_touchdown_s, 5) + "," + Fixed(s.touchdown_s, 5) + "," +
-           Fixed(s.length_m * kMToMm, 3) + "," + Fixed(s.duration_s, 5) + "\n";
+    csv.Text(a.legs[s.from_leg].name).Text(a.legs[s.to_leg].name);
+    csv.Fixed(s.from_touchdown_s, 5).Fixed(s.touchdown_s, 5);
+    csv.Fixed(s.length_m * kMToMm, 3).Fixed(s.duration_s, 5).EndRow();
   }
-  return out;
+  return csv.Take();
 }
 
 }  // namespace gaitkit

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "gaitkit/fit/planar_leg_model.h"
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/util/units.h"
 
 #include <algorithm>
@@ -15,11 +16,7 @@
 namespace gaitkit {
 namespace {
 
-std::string Mm(double v_m_s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v_m_s * 1000);
-  return b;
-}
+std::string Mm(double v_m_s) { return FormatFixed(v_m_s * 1000, 1); }
 
 // Central-difference velocity per frame; NaN where a neighbour was not seen (or at the ends).
 std::vector<Eigen::Vector2d> FrameVelocities(const std::vector<double>& time_s,

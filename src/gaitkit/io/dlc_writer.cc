@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <limits>
 #include <map>
-#include <sstream>
 
 #include "gaitkit/io/table_frames.h"
+#include "gaitkit/util/csv_writer.h"
 
 namespace gaitkit {
 
@@ -29,20 +29,21 @@ std::string DeepLabCutCsvText(const std::vector<MarkerRow>& rows, const std::str
     cell[0] = r.u_px, cell[1] = r.v_px, cell[2] = r.confidence;
   }
 
-  std::ostringstream out;
-  out << "scorer";
-  for (std::size_t i = 0; i < 3 * names.size(); ++i) out << "," << scorer;
-  out << "\nbodyparts";
-  for (const std::string& n : names) out << "," << n << "," << n << "," << n;
-  out << "\ncoords";
-  for (std::size_t i = 0; i < names.size(); ++i) out << ",x,y,likelihood";
-  out << "\n";
+  // DeepLabCut's three header rows, then one row per frame (numbers as the other exports).
+  CsvWriter csv;
+  csv.Text("scorer");
+  for (std::size_t i = 0; i < 3 * names.size(); ++i) csv.Text(scorer);
+  csv.EndRow().Text("bodyparts");
+  for (const std::string& n : names) csv.Text(n).Text(n).Text(n);
+  csv.EndRow().Text("coords");
+  for (std::size_t i = 0; i < names.size(); ++i) csv.Text("x").Text("y").Text("likelihood");
+  csv.EndRow();
   for (std::size_t f = 0; f < frames.frames.size(); ++f) {
-    out << frames.frames[f];
-    for (double v : cells[f]) out << "," << ExportNumber(v);
-    out << "\n";
+    csv.Int(frames.frames[f]);
+    for (double v : cells[f]) csv.Text(ExportNumber(v));
+    csv.EndRow();
   }
-  return out.str();
+  return csv.Take();
 }
 
 }  // namespace gaitkit

@@ -5,19 +5,13 @@
 #include <cstdio>
 #include <map>
 
+#include "gaitkit/util/csv_writer.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/json_number.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
 namespace {
-
-std::string Num(double v, int decimals) {
-  if (std::isnan(v)) return "";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
 
 // `key` and `key_sd` (the unit suffix before `_sd`: stride_length_mm, stride_length_sd_mm).
 void Put(nlohmann::json& j, const std::string& name, const std::string& unit, const MeanSd& m,
@@ -65,37 +59,39 @@ const char* const kGaitDefinitions =
     "step frequency = stride frequency, step velocity = their product";
 
 std::string StridesCsv(const GaitAnalysis& a) {
-  std::string out = std::string(kStridesCsvHeader) + "\n";
+  CsvWriter csv(kStridesCsvHeader);
   std::vector<Stride> all = a.strides;
   all.insert(all.end(), a.kept_out.begin(), a.kept_out.end());
   std::stable_sort(all.begin(), all.end(), [](const Stride& x, const Stride& y) {
     return x.leg != y.leg ? x.leg < y.leg : x.index < y.index;
   });
   for (const Stride& s : all) {
-    out += a.legs[s.leg].name + "," + std::to_string(s.index) + "," + Num(s.touchdown_s, 5) + "," +
-           Num(s.liftoff_s, 5) + "," + Num(s.next_touchdown_s, 5) + "," +
-           Num(s.length_m * kMToMm, 3) + "," + Num(s.duration_s, 5) + "," + Num(s.frequency_hz, 4) +
-           "," + Num(s.stance_s, 5) + "," + Num(s.swing_s, 5) + "," + Num(s.duty_factor, 4) + "," +
-           Num(s.double_support_fraction, 4) + "," + Num(s.velocity_m_s * kMToMm, 2) + "," +
-           Num(s.footprint_x_m * kMToMm, 3) + "," + Num(s.next_footprint_x_m * kMToMm, 3) + "," + s.status + "\n";
+    csv.Text(a.legs[s.leg].name).Int(s.index);
+    csv.FixedOrEmpty(s.touchdown_s, 5).FixedOrEmpty(s.liftoff_s, 5);
+    csv.FixedOrEmpty(s.next_touchdown_s, 5).FixedOrEmpty(s.length_m * kMToMm, 3);
+    csv.FixedOrEmpty(s.duration_s, 5).FixedOrEmpty(s.frequency_hz, 4);
+    csv.FixedOrEmpty(s.stance_s, 5).FixedOrEmpty(s.swing_s, 5).FixedOrEmpty(s.duty_factor, 4);
+    csv.FixedOrEmpty(s.double_support_fraction, 4).FixedOrEmpty(s.velocity_m_s * kMToMm, 2);
+    csv.FixedOrEmpty(s.footprint_x_m * kMToMm, 3).FixedOrEmpty(s.next_footprint_x_m * kMToMm, 3);
+    csv.Text(s.status).EndRow();
   }
-  return out;
+  return csv.Take();
 }
 
 std::string CyclesCsv(const std::vector<CycleCurves>& curves) {
-  std::string out = std::string(kCyclesCsvHeader) + "\n";
+  CsvWriter csv(kCyclesCsvHeader);
   for (const CycleCurves& c : curves) {
     if (c.strides == 0) continue;
     for (int i = 0; i < kCycleSamples; ++i) {
-      out += std::to_string(i) + "," + c.leg;
+      csv.Int(i).Text(c.leg);
       for (int j = 0; j < 3; ++j) {
-        out +=
-            "," + Num(c.mean_rad[j][i] * kRadToDeg, 3) + "," + Num(c.sd_rad[j][i] * kRadToDeg, 3);
+        csv.FixedOrEmpty(c.mean_rad[j][i] * kRadToDeg, 3);
+        csv.FixedOrEmpty(c.sd_rad[j][i] * kRadToDeg, 3);
       }
-      out += "," + std::to_string(c.strides) + "\n";
+      csv.Int(c.strides).EndRow();
     }
   }
-  return out;
+  return csv.Take();
 }
 
 nlohmann::json GaitSummaryJson(const GaitAnalysis& a, const Table1Row& t) {

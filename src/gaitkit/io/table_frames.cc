@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 
 namespace gaitkit {
 
@@ -35,9 +36,7 @@ TableFrames CollectFrames(const std::vector<std::pair<int, double>>& frame_times
 
 std::string ExportNumber(double value) {
   if (std::isnan(value)) return "";
-  char text[40];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
+  return FormatSignificant(value, 10);
 }
 
 }  // namespace gaitkit

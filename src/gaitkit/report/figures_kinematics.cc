@@ -15,6 +15,7 @@
 #include "gaitkit/report/leg_series.h"
 #include "gaitkit/report/report_figure.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/util/stats.h"
 #include "gaitkit/util/units.h"
 
@@ -23,12 +24,6 @@ namespace {
 
 using Rows = std::vector<std::vector<double>>;
 constexpr const char* kSection = "kinematics";
-
-std::string Fmt(double v, int decimals) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
-}
 
 std::string Colour(const char* c) { return std::string("lc rgb '") + c + "'"; }
 
@@ -132,8 +127,8 @@ GnuplotFigure FootfallFigure(const TrialFolder& t, std::vector<LegSeries>* cache
   const auto duty_sd = JsonNumberAt(t.summary, "gait.duty_factor_sd");
   const auto ds = JsonNumberAt(t.summary, "gait.double_support_fraction");
   title = "stance (bars) per foot; duty factor " +
-          (duty ? Fmt(*duty, 3) + (duty_sd ? " ± " + Fmt(*duty_sd, 3) : "") : "not measured") +
-          ", double support " + (ds ? Fmt(100 * *ds, 1) + " % of the stride" : "not measured");
+          (duty ? FormatFixed(*duty, 3) + (duty_sd ? " ± " + FormatFixed(*duty_sd, 3) : "") : "not measured") +
+          ", double support " + (ds ? FormatFixed(100 * *ds, 1) + " % of the stride" : "not measured");
   s << "set title " << GnuplotQuote(title) << "\nset ytics (" << tics.str()
     << ")\nset yrange [-0.6:" << legs.size() - 0.4 << "]\nset xrange [" << t0 << ":" << t1
     << "]\nset xlabel 'time (s)'\nset grid xtics lc rgb '#dddddd'\n"
@@ -230,7 +225,7 @@ GnuplotFigure SticksFigure(const TrialFolder& t, std::vector<LegSeries>* cache) 
     }
     Check(!misfit.empty() && Median(misfit) < 1.0,
           "the subject file's chain with the fitted lengths does not reproduce joints.csv's "
-          "foot (median " + (misfit.empty() ? std::string("n/a") : Fmt(Median(misfit), 1)) +
+          "foot (median " + (misfit.empty() ? std::string("n/a") : FormatFixed(Median(misfit), 1)) +
               " mm apart): is summary.json's subject the trial's?");
     spacing = 0.9 * (lengths[0] + lengths[1] + lengths[2]);
     Rows stance, swing;

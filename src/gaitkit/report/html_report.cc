@@ -14,6 +14,7 @@
 #include "gaitkit/report/trial_folder.h"
 #include "gaitkit/util/atomic_file.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/util/stats.h"
 
 namespace gaitkit {
@@ -42,9 +43,7 @@ std::string Escape(const std::string& text) {
 
 std::string Fixed(double v, int decimals) {
   if (!std::isfinite(v)) return "—";  // not measured (an empty cell)
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
+  return FormatFixed(v, decimals);
 }
 
 // A number from summary.json, tagged with its key and the decimals shown, or an em dash

@@ -1,4 +1,5 @@
 #include "gaitkit/report/paper_report.h"
+#include "gaitkit/util/number_format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,9 +10,7 @@ namespace {
 
 std::string Number(const std::optional<double>& value) {
   if (!value) return "—";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", *value);
-  return buffer;
+  return FormatSignificant(*value, 4);
 }
 
 std::string Percent(const std::optional<double>& rel) {

@@ -13,6 +13,7 @@
 #include "gaitkit/synth/synthetic_gait.h"
 #include "gaitkit/synth/synthetic_motion.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
@@ -67,12 +68,6 @@ constexpr PaperWalkResults kModerateResults = {129.5, 295, 0.231, 2.92, 10.10};
 // (the paper prints 3-4 significant digits, so rounding moves a product by at most ~0.3 %).
 constexpr double kRoundingTolerance = 0.005;
 
-std::string Fmt(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 class Rows {
  public:
   PaperRow& Add(std::string quantity, std::optional<double> paper, std::optional<double> computed,
@@ -95,11 +90,11 @@ void AddTable1(Rows* rows) {
     const Table1Test& t = kTable1[i];
     const double v = t.step_length_mm * t.step_frequency_hz;
     const std::string test = "test" + std::to_string(i + 1);
-    std::string note = Fmt(t.step_length_mm, 0) + " mm × " + Fmt(t.step_frequency_hz, 2) + " Hz";
+    std::string note = FormatFixed(t.step_length_mm, 0) + " mm × " + FormatFixed(t.step_frequency_hz, 2) + " Hz";
     if (std::abs(v - t.step_velocity_mm_s) / t.step_velocity_mm_s > kRoundingTolerance) {
-      note += " = " + Fmt(v, 1) + " mm/s; the printed " + Fmt(t.step_velocity_mm_s, 0) +
-              " would need " + Fmt(t.step_velocity_mm_s / t.step_frequency_hz, 1) + " mm or " +
-              Fmt(t.step_velocity_mm_s / t.step_length_mm, 3) + " Hz";
+      note += " = " + FormatFixed(v, 1) + " mm/s; the printed " + FormatFixed(t.step_velocity_mm_s, 0) +
+              " would need " + FormatFixed(t.step_velocity_mm_s / t.step_frequency_hz, 1) + " mm or " +
+              FormatFixed(t.step_velocity_mm_s / t.step_length_mm, 3) + " Hz";
     } else {
       note += ": follows within rounding";
     }
@@ -118,8 +113,8 @@ void AddTable4(Rows* rows, const Subject& dove) {
     const double exact_volume = t.area_m2 * rise_mm * kMmToM;
     rows->Add("table4.test" + std::to_string(i + 1) + ".density_kg_m3", t.density_kg_m3, density[i],
               "kg/m³", "Table 4, test " + std::to_string(i + 1),
-              "mass ÷ printed volume; the printed density is mass ÷ (area × " + Fmt(rise_mm, 3) +
-                  " mm water rise) = mass ÷ " + Fmt(exact_volume, 8) + " m³, so the volume " +
+              "mass ÷ printed volume; the printed density is mass ÷ (area × " + FormatFixed(rise_mm, 3) +
+                  " mm water rise) = mass ÷ " + FormatFixed(exact_volume, 8) + " m³, so the volume " +
                   (std::abs(exact_volume - t.volume_m3) > 5e-7 ? "column is misprinted here"
                                                                : "column is rounded"));
   }
@@ -143,10 +138,10 @@ void AddTable4(Rows* rows, const Subject& dove) {
   }
   rows->Add(
       "table7.density_kg_m3", table7_density, mean, "kg/m³", "Table 7 (cites Table 4)",
-      "Table 4 gives a mean of " + Fmt(mean, 2) + " and a pooled mass ÷ volume of " +
-          Fmt(pooled, 1) +
+      "Table 4 gives a mean of " + FormatFixed(mean, 2) + " and a pooled mass ÷ volume of " +
+          FormatFixed(pooled, 1) +
           (some_subset_matches ? "; a subset of tests gives the value"
-                               : "; no subset of its tests averages to " + Fmt(table7_density, 2)));
+                               : "; no subset of its tests averages to " + FormatFixed(table7_density, 2)));
 }
 
 void AddTables5And6(Rows* rows, const Subject& dove) {
@@ -154,8 +149,8 @@ void AddTables5And6(Rows* rows, const Subject& dove) {
   rows->Add("table5.fujita.step_velocity_mm_s", kFujitaStepVelocityMmS, fujita_v, "mm/s",
             "Table 5, Fujita",
             "237.6 mm × 2.593 Hz; the printed 628.5 would need " +
-                Fmt(kFujitaStepVelocityMmS / kFujitaStepFrequencyHz, 1) + " mm or " +
-                Fmt(kFujitaStepVelocityMmS / kFujitaStepLengthMm, 3) + " Hz");
+                FormatFixed(kFujitaStepVelocityMmS / kFujitaStepFrequencyHz, 1) + " mm or " +
+                FormatFixed(kFujitaStepVelocityMmS / kFujitaStepLengthMm, 3) + " Hz");
   const Table1Test& t3 = kTable1[2];
   rows->Add("table5.test3.step_velocity_mm_s", t3.step_velocity_mm_s,
             t3.step_length_mm * t3.step_frequency_hz, "mm/s", "Table 5, Test 3 of Table 1",
@@ -163,9 +158,9 @@ void AddTables5And6(Rows* rows, const Subject& dove) {
   const double difference = kFujitaMassG - kOurTable6MassG;
   rows->Add("table6.mass_difference_g", kTable6DifferenceG, difference, "g", "Table 6, §3.2",
             "347.9 g − 270 g; 270 g is Bird 2 of Table 3, while the model uses " +
-                Fmt(dove.mass_kg * kKgToG, 0) + " g (a difference of " +
-                Fmt(kFujitaMassG - dove.mass_kg * kKgToG, 1) + " g); Table 3's mean is " +
-                Fmt(std::accumulate(kTable3MassG.begin(), kTable3MassG.end(), 0.0) / 4, 1) + " g");
+                FormatFixed(dove.mass_kg * kKgToG, 0) + " g (a difference of " +
+                FormatFixed(kFujitaMassG - dove.mass_kg * kKgToG, 1) + " g); Table 3's mean is " +
+                FormatFixed(std::accumulate(kTable3MassG.begin(), kTable3MassG.end(), 0.0) / 4, 1) + " g");
 }
 
 void AddWalk(Rows* rows, const Subject& dove, const std::string& walk,
@@ -181,10 +176,10 @@ void AddWalk(Rows* rows, const Subject& dove, const std::string& walk,
       walk + ".step_velocity_mm_s",
       gait.stated_velocity_m_s ? std::optional(*gait.stated_velocity_m_s * kMToMm) : std::nullopt,
       v_mm_s, "mm/s", "Table 7, " + gait.source,
-      Fmt(p.stride_length_m * kMToMm, 1) + " mm × " + Fmt(p.stride_frequency_hz, 2) + " Hz");
+      FormatFixed(p.stride_length_m * kMToMm, 1) + " mm × " + FormatFixed(p.stride_frequency_hz, 2) + " Hz");
   rows->Add(walk + ".contact_time_s", paper.contact_time_s, p.ContactTimeS(), "s", "§4.4",
-            Fmt(p.duty_factor * 100, 0) + " % of a " + Fmt(p.StrideDurationS(), 4) +
-                " s stride; rounds to " + Fmt(p.ContactTimeS(), 3) + " s");
+            FormatFixed(p.duty_factor * 100, 0) + " % of a " + FormatFixed(p.StrideDurationS(), 4) +
+                " s stride; rounds to " + FormatFixed(p.ContactTimeS(), 3) + " s");
 
   // §4.1 workspace and §4.3 kinetic energy need Cracraft's joint-angle series, which the paper
   // does not give; gaitkit's synthetic gait with the Table 7 parameters stands in for it.
@@ -196,7 +191,7 @@ void AddWalk(Rows* rows, const Subject& dove, const std::string& walk,
   for (double t : times) q_series.push_back(synthetic.JointAnglesAt(0, t));
   const Workspace ws = TrajectoryWorkspace(dove.chain, q_series);
   const std::string stand_in = "on gaitkit's synthetic Table 7 gait (hip " +
-                               Fmt(synthetic.HipHeightM() * kMToMm, 1) +
+                               FormatFixed(synthetic.HipHeightM() * kMToMm, 1) +
                                " mm high, default posture), standing in for Cracraft's angle "
                                "series, which the paper does not give";
   rows->Add(walk + ".workspace_x_min_mm", workspace.x_min_mm, ws.x_min_m * kMToMm, "mm", "§4.1",
@@ -208,15 +203,15 @@ void AddWalk(Rows* rows, const Subject& dove, const std::string& walk,
       .inconsistent = false;
   rows->Add(walk + ".workspace_height_mm", workspace.height_mm, ws.Height() * kMToMm, "mm", "§4.1",
             "rise of the foot above its lowest point, " + stand_in + " (swing clearance " +
-                Fmt(PostureSpec{}.clearance_m * kMToMm, 0) + " mm)")
+                FormatFixed(PostureSpec{}.clearance_m * kMToMm, 0) + " mm)")
       .inconsistent = false;
   const double extent = workspace.x_max_mm - workspace.x_min_mm;
   const double sweep_mm = p.StanceSweepM() * kMToMm;
   rows->Add(walk + ".workspace_x_extent_mm", extent, ws.XExtent() * kMToMm, "mm", "§4.1",
-            "a planted foot sweeps duty × stride = " + Fmt(sweep_mm, 1) +
+            "a planted foot sweeps duty × stride = " + FormatFixed(sweep_mm, 1) +
                 " mm back relative to the hip, the least extent possible; the paper's " +
-                Fmt(extent, 1) + " mm needs the swing foot to overshoot that by " +
-                Fmt(extent - sweep_mm, 1) + " mm")
+                FormatFixed(extent, 1) + " mm needs the swing foot to overshoot that by " +
+                FormatFixed(extent - sweep_mm, 1) + " mm")
       .inconsistent = false;
   const LegModel model = BuildLegModel(dove, dove.chain);
   const TrialEnergetics energetics =
@@ -228,10 +223,10 @@ void AddWalk(Rows* rows, const Subject& dove, const std::string& walk,
   rows->Add(walk + ".kinetic_energy_mj", paper.kinetic_energy_mj,
             energetics.mean_kinetic_j * kJToMj, "mJ", "§4.3",
             "mean over a stride of trunk + both legs " + stand_in + "; the legs alone carry " +
-                Fmt(legs_kinetic * kJToMj, 2) + " mJ and the trunk ½mv² at " +
-                Fmt(p.VelocityMS() * kMToMm, 0) + " mm/s is " +
-                Fmt(0.5 * model.bodies[0].mass_kg * p.VelocityMS() * p.VelocityMS() * kJToMj, 1) +
-                " mJ: the paper's " + Fmt(paper.kinetic_energy_mj, 1) +
+                FormatFixed(legs_kinetic * kJToMj, 2) + " mJ and the trunk ½mv² at " +
+                FormatFixed(p.VelocityMS() * kMToMm, 0) + " mm/s is " +
+                FormatFixed(0.5 * model.bodies[0].mass_kg * p.VelocityMS() * p.VelocityMS() * kJToMj, 1) +
+                " mJ: the paper's " + FormatFixed(paper.kinetic_energy_mj, 1) +
                 " mJ is not a mean kinetic energy of this model (perhaps a sum over its samples)")
       .inconsistent = false;
 
@@ -239,11 +234,11 @@ void AddWalk(Rows* rows, const Subject& dove, const std::string& walk,
   const double power_mw = paper.kinetic_energy_mj * p.stride_frequency_hz;
   const double swapped_mw = paper.kinetic_energy_mj * q.stride_frequency_hz;
   rows->Add(walk + ".mechanical_power_mw", paper.power_mw, power_mw, "mW", "§4.3",
-            "the paper's " + Fmt(paper.kinetic_energy_mj, 1) + " mJ ÷ its " +
-                Fmt(p.StrideDurationS(), 4) + " s stride; the printed value is " +
-                Fmt(paper.kinetic_energy_mj, 1) + " mJ ÷ " +
-                Fmt(paper.kinetic_energy_mj / paper.power_mw, 4) + " s, near the " + other +
-                " stride (" + Fmt(q.StrideDurationS(), 4) + " s gives " + Fmt(swapped_mw, 1) +
+            "the paper's " + FormatFixed(paper.kinetic_energy_mj, 1) + " mJ ÷ its " +
+                FormatFixed(p.StrideDurationS(), 4) + " s stride; the printed value is " +
+                FormatFixed(paper.kinetic_energy_mj, 1) + " mJ ÷ " +
+                FormatFixed(paper.kinetic_energy_mj / paper.power_mw, 4) + " s, near the " + other +
+                " stride (" + FormatFixed(q.StrideDurationS(), 4) + " s gives " + FormatFixed(swapped_mw, 1) +
                 " mW): the two walks' durations look swapped");
 
   // §4.4: metabolic power by eq. 9 with the paper's contact time, then the efficiency.
@@ -252,14 +247,14 @@ void AddWalk(Rows* rows, const Subject& dove, const std::string& walk,
       MetabolicPowerW(dove.cost_coefficient_j_per_n, weight_n, paper.contact_time_s);
   const double implied_cw = paper.metabolic_w * paper.contact_time_s;
   rows->Add(walk + ".metabolic_power_w", paper.metabolic_w, metabolic_w, "W", "§4.4, eq. 9",
-            "c·W_b/t_c = " + Fmt(dove.cost_coefficient_j_per_n, 3) + " J/N × " + Fmt(weight_n, 4) +
-                " N ÷ " + Fmt(paper.contact_time_s, 3) +
-                " s; the printed value implies c·W_b = " + Fmt(implied_cw, 4) + " J, i.e. " +
-                Fmt(implied_cw / dove.cost_coefficient_j_per_n / dove.gravity_m_s2 * kKgToG, 1) +
-                " g rather than " + Fmt(dove.mass_kg * kKgToG, 0) + " g");
+            "c·W_b/t_c = " + FormatFixed(dove.cost_coefficient_j_per_n, 3) + " J/N × " + FormatFixed(weight_n, 4) +
+                " N ÷ " + FormatFixed(paper.contact_time_s, 3) +
+                " s; the printed value implies c·W_b = " + FormatFixed(implied_cw, 4) + " J, i.e. " +
+                FormatFixed(implied_cw / dove.cost_coefficient_j_per_n / dove.gravity_m_s2 * kKgToG, 1) +
+                " g rather than " + FormatFixed(dove.mass_kg * kKgToG, 0) + " g");
   rows->Add(walk + ".efficiency", paper.efficiency_percent,
             100 * Efficiency(paper.power_mw / kWToMw, paper.metabolic_w), "%", "§4.4",
-            "the paper's " + Fmt(paper.power_mw, 0) + " mW ÷ " + Fmt(paper.metabolic_w, 2) + " W");
+            "the paper's " + FormatFixed(paper.power_mw, 0) + " mW ÷ " + FormatFixed(paper.metabolic_w, 2) + " W");
   const double chain_efficiency =
       100 * Efficiency(power_mw / kWToMw,
                        MetabolicPowerW(dove.cost_coefficient_j_per_n, weight_n, p.ContactTimeS()));
@@ -285,7 +280,7 @@ void AddModel(Rows* rows, const Subject& dove) {
   for (const SegmentSpec& s : dove.segments) (s.frame == 0 ? trunk_mass : leg_mass) += s.mass_kg;
   const double total_g = (trunk_mass + 2 * leg_mass) * kKgToG;
   rows->Add("table9.total_mass_g", dove.mass_kg * kKgToG, total_g, "g", "Table 9 vs Table 7",
-            "trunk + two legs; trunk + one leg is " + Fmt((trunk_mass + leg_mass) * kKgToG, 2) +
+            "trunk + two legs; trunk + one leg is " + FormatFixed((trunk_mass + leg_mass) * kKgToG, 2) +
                 " g, so Table 9 seems to count one leg in the 310 g");
 
   // The density model: a frustum of Table 7's density with Table 9's mass and centre of mass.
@@ -296,8 +291,8 @@ void AddModel(Rows* rows, const Subject& dove) {
     const SegmentSpec& s = dove.Segment(name);
     const FrustumRadii r = FrustumMatchingMassAndCom(s.length_m, s.mass_kg, s.com_m, density);
     const BodyInertia body = FrustumBody(name, s.length_m, r.proximal_m, r.distal_m, density);
-    const std::string shape = "frustum of " + Fmt(density, 2) + " kg/m³, radii " +
-                              Fmt(r.proximal_m * kMToMm, 2) + " → " + Fmt(r.distal_m * kMToMm, 2) +
+    const std::string shape = "frustum of " + FormatFixed(density, 2) + " kg/m³, radii " +
+                              FormatFixed(r.proximal_m * kMToMm, 2) + " → " + FormatFixed(r.distal_m * kMToMm, 2) +
                               " mm, matching Table 9's mass and "
                               "centre of mass";
     rows->Add(std::string("table9.") + name + ".transverse_inertia_g_cm2",

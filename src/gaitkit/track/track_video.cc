@@ -5,24 +5,18 @@
 #include <memory>
 #include <opencv2/videoio.hpp>
 #include <optional>
-#include <sstream>
 
 #include "gaitkit/track/color_marker_tracker.h"
 #include "gaitkit/track/tag_marker_tracker.h"
 #include "gaitkit/track/tag_plane_pose.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/util/progress.h"
 #include "gaitkit/util/units.h"
 #include "gaitkit/video/frame_reader.h"
 
 namespace gaitkit {
 namespace {
-
-std::string FormatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // Pixels per metre of the walking plane near the image centre.
 double PlaneScale(const WalkingPlane& plane) {
@@ -169,9 +163,9 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     const ColorRule& c = *markers[i].color;
     const std::string message =
         video.string() + ": marker '" + markers[i].name + "' matched nothing in any of the " +
-        std::to_string(report->frames_read) + " frames (looked for hue " + FormatNumber(c.hue) +
-        " ± " + FormatNumber(c.hue_tol) + ", saturation >= " + FormatNumber(c.sat_min) +
-        ", value >= " + FormatNumber(c.val_min) + " in OpenCV HSV, hue 0-180)";
+        std::to_string(report->frames_read) + " frames (looked for hue " + FormatSignificant(c.hue, 6) +
+        " ± " + FormatSignificant(c.hue_tol, 6) + ", saturation >= " + FormatSignificant(c.sat_min, 6) +
+        ", value >= " + FormatSignificant(c.val_min, 6) + " in OpenCV HSV, hue 0-180)";
     Check(offset[i] < 0, message + ": check its color rule in " + model.source);
     report->warnings.push_back(message + "; it is on the far leg, so perhaps hidden throughout");
   }
@@ -185,7 +179,7 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
       if (share <= 0.05) continue;
       report->warnings.push_back(
           video.string() + ": marker '" + colour_markers[k].name + "' was left not visible in " +
-          std::to_string(ambiguous[k]) + " frames (" + FormatNumber(100 * share) +
+          std::to_string(ambiguous[k]) + " frames (" + FormatSignificant(100 * share, 6) +
           " %) where two blobs of its colour fitted its motion and links equally: a similar "
           "colour is near it (background or another marker); its colour rule in " +
           model.source + " may be too wide");

@@ -1,3 +1,4 @@
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/video/piped_video_writer.h"
 
 #include <fcntl.h>
@@ -34,11 +35,7 @@ std::string FindProgram(const std::string& name) {
   return "";
 }
 
-std::string FormatFps(double fps) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", fps);
-  return text;
-}
+std::string FormatFps(double fps) { return FormatSignificant(fps, 6); }
 
 }  // namespace
 
