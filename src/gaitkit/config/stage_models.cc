@@ -1,8 +1,25 @@
 #include "gaitkit/config/stage_models.h"
 
+#include <cmath>
+
 #include "gaitkit/fit/planar_leg_model.h"
 
 namespace gaitkit {
+namespace {
+
+// The subject with one leg's fitted link lengths (mass properties follow the inertia model).
+Subject FittedSubject(const Subject& subject, const LegFitResult& leg) {
+  Subject fitted = subject;
+  const std::vector<const SegmentSpec*> segments = LegSegments(subject);
+  for (std::size_t s = 0; s < segments.size() && s < 3; ++s) {
+    if (std::isfinite(leg.link_lengths_m[s]) && leg.link_lengths_m[s] > 0) {
+      fitted = WithLinkLength(fitted, segments[s]->name, leg.link_lengths_m[s]);
+    }
+  }
+  return fitted;
+}
+
+}  // namespace
 
 std::vector<std::string> LinkNames(const Subject& subject) {
   std::vector<std::string> names;
@@ -35,6 +52,20 @@ TrackModel TrackModelOf(const Subject& subject) {
   }
   model.chain = subject.chain;
   model.apriltag = subject.apriltag;
+  return model;
+}
+
+TrialEnergyModel TrialEnergyModelOf(const Subject& subject, const TrialFit& fit) {
+  TrialEnergyModel model;
+  for (const LegFitResult& leg : fit.legs) {
+    const Subject fitted = FittedSubject(subject, leg);
+    model.legs.push_back(BuildLegModel(fitted, fitted.chain));
+  }
+  model.cutoff_hz = subject.smoothing.cutoff_hz;
+  model.polynomial_order = subject.smoothing.polynomial_order;
+  model.cost_coefficient_j_per_n = subject.cost_coefficient_j_per_n;
+  model.weight_n = subject.WeightN();
+  for (const SegmentSpec* s : LegSegments(subject)) model.segment_names.push_back(s->name);
   return model;
 }
 

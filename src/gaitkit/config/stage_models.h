@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gaitkit/config/subject.h"
+#include "gaitkit/dynamics/trial_energy.h"
 #include "gaitkit/fit/trial_fit.h"
 #include "gaitkit/track/track_video.h"
 
@@ -21,5 +22,10 @@ TrialFitModel TrialFitModelOf(const Subject& subject);
 // The markers, their lateral offsets (MarkerLateralOffsetM), the chain and the tag detector
 // settings the frame loop needs.
 TrackModel TrackModelOf(const Subject& subject);
+
+// One leg model per fitted leg with that leg's fitted link lengths (the inertia model
+// rescales the segments' mass properties with them), the smoother, eq. 9's coefficient and
+// weight, and the segment names.
+TrialEnergyModel TrialEnergyModelOf(const Subject& subject, const TrialFit& fit);
 
 }  // namespace gaitkit

@@ -1,23 +1,21 @@
 #pragma once
 
-// Joint power and mechanical work. Joint power is τ_j·θ̇_j. The positive mechanical work of a
-// stride is the time integral of the positive part of each joint's power, summed over joints
-// (negative work is absorbed, and muscles are not credited for it); the mechanical power is
-// that work times the stride frequency (DESIGN.md §5).
+// Joint power and mechanical power: the one definition the energy stage uses
+// (dynamics/trial_energy.h). Joint power is τ_j·θ̇_j (energy.csv's power_mw). The positive
+// mechanical work of a stride is the sum of the positive increments of the whole body's
+// mechanical energy between frames (PositiveWorkJ, dynamics/trial_energetics.h: it counts the
+// work the ground does through the stance leg, which the swing-leg joint torques cannot), and
+// the mechanical power is that work over the stride's duration (DESIGN.md §5).
 
 #include <Eigen/Core>
-#include <vector>
 
 namespace gaitkit {
 
 // τ_j θ̇_j for each joint, W.
 Eigen::VectorXd JointPowers(const Eigen::VectorXd& tau_n_m, const Eigen::VectorXd& qd_rad_s);
 
-// ∫ max(P_j, 0) dt summed over joints, by the trapezoid rule on the positive part of each
-// sample (power_w[k] is the joint-power vector at time k·dt_s). J.
-double PositiveWork(const std::vector<Eigen::VectorXd>& power_w, double dt_s);
-
-// Mean power over a stride from the work done in it, W.
-double MechanicalPower(double positive_work_per_stride_j, double stride_frequency_hz);
+// Mean power over a stride from the positive work done in it: work ÷ duration (= work ×
+// stride frequency), W. Throws Error for a duration that is not positive.
+double MechanicalPowerW(double positive_work_j, double duration_s);
 
 }  // namespace gaitkit

@@ -14,6 +14,7 @@
 
 #include "gaitkit/dynamics/energy.h"
 #include "gaitkit/dynamics/leg_model.h"
+#include "gaitkit/dynamics/power.h"
 
 namespace gaitkit {
 
@@ -38,7 +39,9 @@ struct TrialEnergetics {
   double positive_work_j = 0;  // Σ max(ΔE, 0) over the trial
   double duration_s = 0;
   // Positive work per unit time over the trial, W.
-  double MechanicalPowerW() const { return duration_s > 0 ? positive_work_j / duration_s : 0; }
+  double MechanicalPowerW() const {
+    return duration_s > 0 ? gaitkit::MechanicalPowerW(positive_work_j, duration_s) : 0;
+  }
 };
 
 // Throws Error when the motion's arrays disagree in size or hold NaNs.

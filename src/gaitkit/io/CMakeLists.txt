@@ -6,6 +6,7 @@ gaitkit_add_library(io
     deeplabcut_csv.cc
     dlc_writer.cc
     dltdv_xypts.cc
+    energy_table.cc
     fit_tables.cc
     gait_tables.cc
     joints_csv_reader.cc

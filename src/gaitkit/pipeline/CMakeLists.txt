@@ -5,7 +5,6 @@ gaitkit_add_library(pipeline
     stage_runs.cc
     synth_run.cc
     treadmill_summary.cc
-    trial_energy.cc
     trial_run.cc
     trial_summary.cc
   DEPS gaitkit::report gaitkit::io gaitkit::config gaitkit::camera gaitkit::fit gaitkit::track gaitkit::synth gaitkit::dynamics gaitkit::gait gaitkit::geometry gaitkit::util gaitkit::video

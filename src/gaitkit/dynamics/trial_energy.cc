@@ -1,0 +1,88 @@
+#include "gaitkit/dynamics/trial_energy.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "gaitkit/dynamics/measured_motion.h"
+#include "gaitkit/dynamics/metabolic.h"
+#include "gaitkit/dynamics/power.h"
+#include "gaitkit/util/error.h"
+#include "gaitkit/util/units.h"
+
+namespace gaitkit {
+
+TrialEnergy ComputeTrialEnergy(const TrialEnergyModel& model, const std::vector<double>& time_s,
+                               const std::vector<std::vector<Eigen::Vector3d>>& q_rad,
+                               const std::vector<Eigen::Vector2d>& hip_m,
+                               const std::vector<StrideWindow>& strides, double contact_time_s) {
+  const int n = static_cast<int>(time_s.size());
+  Check(n >= 2 && !q_rad.empty(), "energy: the fit has no frames");
+  Check(model.legs.size() == q_rad.size(), "energy: one leg model per fitted leg is needed");
+  Check(static_cast<int>(hip_m.size()) == n, "energy: one hip position per frame is needed");
+  const double fps = (n - 1) / (time_s.back() - time_s.front());
+  TrialEnergy out;
+  // The window follows the subject's cutoff; a clip shorter than that window gets the widest
+  // window it holds, and the actual cutoff is reported.
+  const int max_half_width = (n - 1) / 2;
+  Check(2 * max_half_width + 1 > model.polynomial_order,
+        "energy: " + std::to_string(n) + " frames are too few for the " +
+            std::to_string(model.polynomial_order) + "-order smoother");
+  const int m = SavitzkyGolay::HalfWidthForCutoff(model.cutoff_hz, model.polynomial_order, fps,
+                                                  max_half_width);
+  const SavitzkyGolay smoother({m, model.polynomial_order, fps});
+  out.smoother_cutoff_hz = smoother.CutoffHz();
+  out.smoother_window = smoother.WindowLength();
+  if (out.smoother_cutoff_hz > 1.2 * model.cutoff_hz) {
+    char w[200];
+    std::snprintf(w, sizeof w,
+                  "the clip is too short for the %.1f Hz smoother: its cutoff is %.1f Hz",
+                  model.cutoff_hz, out.smoother_cutoff_hz);
+    out.warnings.push_back(w);
+  }
+
+  MeasuredKinematics kinematics;
+  kinematics.time_s = time_s;
+  kinematics.hip_m = hip_m;
+  kinematics.q_rad = q_rad;
+  out.segment_names = model.segment_names;
+
+  out.energetics =
+      ComputeTrialEnergetics(model.legs, SmoothMeasuredMotion(kinematics, smoother));
+  out.mean_kinetic_j = out.energetics.mean_kinetic_j;
+
+  for (const StrideWindow& w : strides) {
+    const double work = PositiveWorkJ(out.energetics, time_s, w.begin_s, w.end_s);
+    out.stride_work_j.push_back(work);
+    out.stride_power_w.push_back(MechanicalPowerW(work, w.end_s - w.begin_s));
+  }
+  if (out.stride_power_w.empty()) {
+    out.mechanical_power_w = out.energetics.MechanicalPowerW();
+    out.mechanical_power_sd_w = kNaN;
+    out.warnings.push_back(
+        "no whole stride: the mechanical power is the positive work over the whole clip ÷ its "
+        "duration");
+  } else {
+    double sum = 0, sq = 0;
+    for (double p : out.stride_power_w) sum += p;
+    out.mechanical_power_w = sum / out.stride_power_w.size();
+    for (double p : out.stride_power_w)
+      sq += (p - out.mechanical_power_w) * (p - out.mechanical_power_w);
+    out.mechanical_power_sd_w =
+        out.stride_power_w.size() > 1 ? std::sqrt(sq / (out.stride_power_w.size() - 1)) : kNaN;
+  }
+  out.contact_time_s = contact_time_s;
+  if (contact_time_s > 0) {
+    out.metabolic_power_w =
+        MetabolicPowerW(model.cost_coefficient_j_per_n, model.weight_n, contact_time_s);
+    out.efficiency_percent = 100 * Efficiency(out.mechanical_power_w, out.metabolic_power_w);
+  } else {
+    out.metabolic_power_w = out.efficiency_percent = kNaN;
+    out.warnings.push_back(
+        "no measured contact time (no foot landed and lifted off in the clip): eq. 9's "
+        "metabolic power and the efficiency are not given");
+  }
+  return out;
+}
+
+}  // namespace gaitkit

@@ -1,0 +1,59 @@
+#pragma once
+
+// The energy stage on the measured motion (DESIGN.md §5, the gait issue): the fitted trial's
+// hip path and joint angles go through a Savitzky-Golay smoother, each leg's model carries
+// its fitted link lengths (config/stage_models.h builds them from the subject), and the
+// Newton-Euler model gives each frame's segment energies, joint torques and powers.
+// Per stride: the positive work is the sum of the positive increments of the whole body's
+// mechanical energy (KE + PE of trunk and legs) between frames, from touchdown to the next
+// touchdown of the same foot (dynamics/power.h); mechanical power = that work ÷ the stride's
+// duration, averaged over strides. Metabolic power is eq. 9 with the measured contact time;
+// efficiency = mechanical ÷ metabolic.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "gaitkit/dynamics/leg_model.h"
+#include "gaitkit/dynamics/trial_energetics.h"
+
+namespace gaitkit {
+
+// What the energy stage needs of the subject and the fit's link lengths.
+struct TrialEnergyModel {
+  std::vector<LegModel> legs;  // one per fitted leg, in the fit's order, with its link lengths
+  double cutoff_hz = 12;       // the smoother's wanted -3 dB frequency
+  int polynomial_order = 3;
+  double cost_coefficient_j_per_n = 0;  // eq. 9
+  double weight_n = 0;
+  std::vector<std::string> segment_names;  // the leg segments, proximal to distal
+};
+
+struct StrideWindow {
+  double begin_s = 0, end_s = 0;  // touchdown to the next touchdown of the same foot
+};
+
+struct TrialEnergy {
+  TrialEnergetics energetics;
+  std::vector<std::string> segment_names;             // the leg segments, proximal to distal
+  std::vector<double> stride_work_j, stride_power_w;  // per stride window
+  double mean_kinetic_j = 0;
+  double mechanical_power_w = 0, mechanical_power_sd_w = 0;  // over strides (NaN: none)
+  double contact_time_s = 0;                                 // as given (measured)
+  double metabolic_power_w = 0, efficiency_percent = 0;
+  double smoother_cutoff_hz = 0;  // the smoother's actual -3 dB point
+  int smoother_window = 0;        // samples
+  std::vector<std::string> warnings;
+};
+
+// `time_s` and `q_rad[leg][frame]` are the fit's frames and joint angles; `hip_m` is the
+// pelvis path per frame with y up from the floor (the gait stage's levelled mean hip,
+// GaitAnalysis::hip_m); `contact_time_s` the measured mean stance time (≤ 0: unknown; then no
+// metabolic power). Throws Error when there are too few frames for the smoother or the hip
+// path another length.
+TrialEnergy ComputeTrialEnergy(const TrialEnergyModel& model, const std::vector<double>& time_s,
+                               const std::vector<std::vector<Eigen::Vector3d>>& q_rad,
+                               const std::vector<Eigen::Vector2d>& hip_m,
+                               const std::vector<StrideWindow>& strides, double contact_time_s);
+
+}  // namespace gaitkit
