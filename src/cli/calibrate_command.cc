@@ -5,9 +5,6 @@
 //         --size WxH] -o plane.yaml        (ruler-only; camera.yaml written beside it if none)
 //   board --board B --print FILE.png|FILE.pdf [--dpi N]
 
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -16,26 +13,11 @@
 #include <vector>
 
 #include "cli/command.h"
-#include "gaitkit/camera/board.h"
-#include "gaitkit/camera/board_detection.h"
-#include "gaitkit/camera/board_target.h"
-#include "gaitkit/camera/camera_file.h"
-#include "gaitkit/camera/intrinsic_calibration.h"
-#include "gaitkit/camera/scale_plane.h"
-#include "gaitkit/camera/view_selection.h"
-#include "gaitkit/camera/walking_plane.h"
-#include "gaitkit/util/atomic_file.h"
+#include "gaitkit/camera/calibrate_run.h"
 #include "gaitkit/util/error.h"
-#include <opencv2/imgcodecs.hpp>
 
 namespace gaitkit::cli {
 namespace {
-
-// Fails before any work when the output exists, so a long calibration is not thrown away.
-void CheckOutput(const std::string& path, bool force) {
-  Check(force || !std::filesystem::exists(path),
-        path + ": already exists; pass --force to overwrite it");
-}
 
 Action SetupIntrinsics(CLI::App* sub) {
   struct Args {
@@ -70,27 +52,13 @@ Action SetupIntrinsics(CLI::App* sub) {
   sub->add_option("-o,--out", a->out, "Output camera.yaml (OpenCV FileStorage)")->required();
   sub->add_flag("--force", a->force, "Overwrite an existing output");
   return [a] {
-    CheckOutput(a->out, a->force);
-    const Board board = ParseBoard(a->board);
-    a->options.min_views = a->min_views;
-    const BoardDetector detector(board);
-    CollectedViews collected;
-    std::string source_name;
-    if (!a->video.empty()) {
-      VideoSamplingOptions sampling;
-      sampling.step = a->step;
-      sampling.max_views = a->max_views;
-      collected = CollectVideoViews(detector, a->video, sampling);
-      source_name = a->video;
-    } else {
-      collected = CollectImageViews(detector, a->images);
-      source_name =
-          a->images.size() == 1 ? a->images[0] : std::to_string(a->images.size()) + " images";
-    }
-    const IntrinsicCalibration calibration =
-        CalibrateCollectedViews(board, collected, a->options, source_name);
-    WriteCameraFile(a->out, calibration, a->force);
-    std::cout << FormatCalibrationSummary(calibration) << "wrote " << a->out << "\n";
+    IntrinsicsRunOptions run;
+    run.board = a->board, run.images = a->images, run.video = a->video;
+    run.step = a->step, run.max_views = a->max_views;
+    run.options = a->options;
+    run.options.min_views = a->min_views;
+    run.out = a->out, run.force = a->force;
+    std::cout << RunIntrinsicsCalibration(run);
     return kExitOk;
   };
 }
@@ -111,43 +79,25 @@ int RunScalePlane(const Args& a) {
     std::cerr << "gaitkit calibrate plane: " << e.what() << "\n";
     return kExitBadUsage;
   }
-  CheckOutput(a.out, a.force);
-  CameraModel camera;
-  std::string camera_out;
-  if (!a.camera.empty()) {
-    camera = ReadCameraFile(a.camera);
-  } else {
-    int w = 0, h = 0;
-    if (!a.image.empty()) {
-      const cv::Mat image = cv::imread(a.image, cv::IMREAD_GRAYSCALE);
-      Check(!image.empty(), a.image + ": cannot read the image (for its resolution)");
-      w = image.cols, h = image.rows;
-    } else {
+  ScalePlaneRunOptions run;
+  run.bar = bar, run.origin_px = origin;
+  run.camera = a.camera;
+  run.out = a.out, run.force = a.force;
+  run.image = a.image;
+  if (a.camera.empty()) {
+    if (a.image.empty()) {
+      int w = 0, h = 0;
       char x = 0;
       std::istringstream in(a.size);
-      if (a.size.empty() || !(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 ||
-          !in.eof()) {
+      if (a.size.empty() || !(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 || !in.eof()) {
         std::cerr << "gaitkit calibrate plane: --scale without --camera needs --image FILE or "
                      "--size WxH (e.g. 1280x720) for the camera's resolution\n";
         return kExitBadUsage;
       }
+      run.width_px = w, run.height_px = h;
     }
-    camera = ScaleOnlyCamera(w, h, bar);
-    camera_out = (std::filesystem::path(a.out).parent_path() / "camera.yaml").string();
-    CheckOutput(camera_out, a.force);
   }
-  const WalkingPlane plane = ScaleOnlyPlane(camera, !a.camera.empty(), bar, origin);
-  if (!camera_out.empty()) {
-    WriteFileAtomically(camera_out, ScaleOnlyCameraFileText(camera), a.force);
-    std::cout << "wrote " << camera_out << " (undistorted, " << camera.width_px << "x"
-              << camera.height_px << " px; no camera.yaml was given)\n";
-  }
-  WritePlaneFile(a.out, plane, a.force);
-  std::printf("scale %.4f px/mm from %.1f px over %.2f mm; %s\n",
-              (bar.first_px - bar.second_px).norm() / (bar.distance_m * 1e3),
-              (bar.first_px - bar.second_px).norm(), bar.distance_m * 1e3,
-              ScaleOnlyLimitations(plane).c_str());
-  std::cout << "wrote " << a.out << "\n";
+  std::cout << RunScalePlaneCalibration(run);
   return kExitOk;
 }
 
@@ -187,24 +137,12 @@ Action SetupPlane(CLI::App* sub) {
       std::cerr << "gaitkit calibrate plane: --origin and --size go with --scale\n";
       return kExitBadUsage;
     }
-    CheckOutput(a->out, a->force);
-    const CameraModel camera = ReadCameraFile(a->camera);
-    const Board board = ParseBoard(a->board);
-    WalkingPlane plane = CalibrateWalkingPlane(camera, a->camera, board, a->image);
-    std::string levelling;
-    if (!a->floor_points.empty()) {
-      const LevellingResult result =
-          LevelWalkingPlane(&plane, ReadPixelsCsv(a->floor_points), a->floor_offset_mm * 1e-3);
-      char text[256];
-      std::snprintf(text, sizeof(text),
-                    "levelling: %d floor points, tilt %.2f deg corrected, floor moved %.1f mm "
-                    "to Y = 0, scatter %.2f mm RMS\n",
-                    result.points, result.tilt_rad * 180 / M_PI, result.floor_shift_m * 1e3,
-                    result.residual_rms_m * 1e3);
-      levelling = text;
-    }
-    WritePlaneFile(a->out, plane, a->force);
-    std::cout << FormatPlaneSummary(plane) << levelling << "wrote " << a->out << "\n";
+    PlaneRunOptions run;
+    run.camera = a->camera, run.board = a->board, run.image = a->image;
+    run.floor_points = a->floor_points;
+    run.floor_offset_m = a->floor_offset_mm * 1e-3;
+    run.out = a->out, run.force = a->force;
+    std::cout << RunPlaneCalibration(run);
     return kExitOk;
   };
 }
@@ -224,13 +162,7 @@ Action SetupBoard(CLI::App* sub) {
   sub->add_option("--dpi", a->dpi, "Resolution of a PNG target")->capture_default_str();
   sub->add_flag("--force", a->force, "Overwrite an existing output");
   return [a] {
-    const Board board = ParseBoard(a->board);
-    WriteBoardTarget(board, a->print, a->dpi, a->force);
-    const Eigen::Vector2d size = board.PatternSizeMm();
-    std::printf(
-        "wrote %s: %s, pattern %.1f x %.1f mm plus %.1f mm margins; print at 100 %% "
-        "(no fit-to-page) and measure a square before use\n",
-        a->print.c_str(), board.Spec().c_str(), size.x(), size.y(), board.margin_mm);
+    std::cout << RunBoardPrint(a->board, a->print, a->dpi, a->force);
     return kExitOk;
   };
 }

@@ -4,4 +4,5 @@ gaitkit_add_library(camera
           walking_plane.cc
           camera_and_plane.cc
           scale_plane.cc
+          calibrate_run.cc
   DEPS gaitkit::util Eigen3::Eigen ${OpenCV_LIBS} apriltag::apriltag)

@@ -47,8 +47,7 @@ TrialEnergy ComputeTrialEnergy(const TrialEnergyModel& model, const std::vector<
   kinematics.q_rad = q_rad;
   out.segment_names = model.segment_names;
 
-  out.energetics =
-      ComputeTrialEnergetics(model.legs, SmoothMeasuredMotion(kinematics, smoother));
+  out.energetics = ComputeTrialEnergetics(model.legs, SmoothMeasuredMotion(kinematics, smoother));
   out.mean_kinetic_j = out.energetics.mean_kinetic_j;
 
   for (const StrideWindow& w : strides) {

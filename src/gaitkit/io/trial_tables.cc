@@ -32,8 +32,8 @@ std::string JointsCsv(const std::vector<JointRow>& rows, bool with_sd) {
                 (with_sd ? std::string(",") + kJointsSdColumns : std::string()));
   for (const JointRow& r : rows) {
     csv.Int(r.frame).Fixed(r.time_s, 6).Text(r.leg);
-    for (double v : {r.hip_deg, r.knee_deg, r.ankle_deg, r.hip_x_mm, r.hip_y_mm, r.foot_x_mm,
-                     r.foot_y_mm})
+    for (double v :
+         {r.hip_deg, r.knee_deg, r.ankle_deg, r.hip_x_mm, r.hip_y_mm, r.foot_x_mm, r.foot_y_mm})
       csv.Fixed(v, 4);
     csv.Int(r.contact ? 1 : 0).Fixed(r.fit_residual_mm, 4).Int(r.bridged ? 1 : 0);
     if (with_sd) {

@@ -163,8 +163,9 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     const ColorRule& c = *markers[i].color;
     const std::string message =
         video.string() + ": marker '" + markers[i].name + "' matched nothing in any of the " +
-        std::to_string(report->frames_read) + " frames (looked for hue " + FormatSignificant(c.hue, 6) +
-        " ± " + FormatSignificant(c.hue_tol, 6) + ", saturation >= " + FormatSignificant(c.sat_min, 6) +
+        std::to_string(report->frames_read) + " frames (looked for hue " +
+        FormatSignificant(c.hue, 6) + " ± " + FormatSignificant(c.hue_tol, 6) +
+        ", saturation >= " + FormatSignificant(c.sat_min, 6) +
         ", value >= " + FormatSignificant(c.val_min, 6) + " in OpenCV HSV, hue 0-180)";
     Check(offset[i] < 0, message + ": check its color rule in " + model.source);
     report->warnings.push_back(message + "; it is on the far leg, so perhaps hidden throughout");
