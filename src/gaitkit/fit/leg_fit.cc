@@ -1,5 +1,4 @@
 #include "gaitkit/fit/leg_fit.h"
-#include "gaitkit/util/units.h"
 
 #include <ceres/ceres.h>
 
@@ -18,6 +17,7 @@
 #include "gaitkit/geometry/planar_leg_ik.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/stats.h"
+#include "gaitkit/util/units.h"
 
 namespace gaitkit {
 namespace {
@@ -63,9 +63,42 @@ void LegFitOptions::Check() const {
 
 namespace {
 
-// The fit proper, on markers already screened for gross errors in time.
-LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
-                         const LegFitOptions& options) {
+// What every step of the fit reads: the chain and its planar form, the observations and the
+// options, the trial's frame count and step.
+struct LegFitContext {
+  const DhChain& chain;
+  const LegObservations& obs;
+  const LegFitOptions& options;
+  PlanarLeg leg;
+  PlanarLegFrames frames;
+  int n = 0;
+  double dt = 0;
+  int seg_frames[3];   // the frame each fitted segment hangs on (hip, knee, ankle)
+  int next_frames[3];  // and its far end's (knee, ankle, foot)
+};
+
+// The unknowns: the three link lengths and, per frame, the joint angles and the hip (maps
+// into one buffer: see InitialGuess). Not copyable, so the maps stay on their buffer.
+struct LegFitUnknowns {
+  LegFitUnknowns() = default;
+  LegFitUnknowns(const LegFitUnknowns&) = delete;
+  LegFitUnknowns& operator=(const LegFitUnknowns&) = delete;
+  Eigen::Vector3d lengths;
+  std::vector<double> frame_blocks;
+  std::vector<Eigen::Map<Eigen::Vector3d>> q;
+  std::vector<Eigen::Map<Eigen::Vector2d>> hip;
+};
+
+// Which link lengths the problem fits, and why a held one is held.
+struct LengthFreedom {
+  std::array<bool, 3> fitted;
+  std::array<std::string, 3> notes;
+  std::vector<int> held;  // the held ones' indices
+};
+
+// Step 0: the options and observations checked, and the chain's planar form.
+LegFitContext CheckedContext(const DhChain& chain, const LegObservations& obs,
+                             const LegFitOptions& options) {
   options.Check();
   const PlanarLeg leg = PlanarLeg::FromChain(chain);
   const PlanarLegFrames frames = PlanarLegFrames::FromChain(chain);
@@ -87,17 +120,47 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
     Check(m.position_m.allFinite(),
           "fit: a marker position is not finite (NaN) at frame " + std::to_string(m.frame));
   }
+  return {chain,
+          obs,
+          options,
+          leg,
+          frames,
+          n,
+          dt,
+          {frames.hip, frames.knee, frames.ankle},
+          {frames.knee, frames.ankle, frames.foot}};
+}
 
-  // --- Initial guess -------------------------------------------------------------------------
+// A marker's distance from the chain's prediction, metres.
+double MarkerError(const LegFitContext& c, const LegFitUnknowns& u, const MarkerObservation& m) {
+  double x, y, angle;
+  PlanarFrame(c.leg, c.frames, m.chain_frame, u.lengths.data(), u.q[m.frame].data(), &x, &y,
+              &angle);
+  const Eigen::Vector2d predicted =
+      u.hip[m.frame] + Eigen::Vector2d(x, y) + Eigen::Rotation2Dd(angle) * m.offset_m;
+  return (predicted - m.position_m).norm();
+}
+
+// Step 1, the initial guess: lengths from the joint-centre markers' distances, angles from
+// the segments' directions (gaps interpolated), the hip from the markers given those.
+void InitialGuess(const LegFitContext& c, LegFitUnknowns* u) {
+  const DhChain& chain = c.chain;
+  const LegObservations& obs = c.obs;
+  const PlanarLeg& leg = c.leg;
+  const PlanarLegFrames& frames = c.frames;
+  const int n = c.n;
+  const int* seg_frames = c.seg_frames;
+  const int* next_frames = c.next_frames;
+  Eigen::Vector3d& lengths = u->lengths;
+  std::vector<Eigen::Map<Eigen::Vector3d>>& q = u->q;
+  std::vector<Eigen::Map<Eigen::Vector2d>>& hip = u->hip;
   // Joint-centre markers (no offset) per frame and chain frame.
   std::vector<std::vector<std::optional<Eigen::Vector2d>>> centre(
       n, std::vector<std::optional<Eigen::Vector2d>>(chain.NumFrames()));
   for (const MarkerObservation& m : obs.markers) {
     if (m.offset_m.isZero()) centre[m.frame][m.chain_frame] = m.position_m;
   }
-  const int seg_frames[3] = {frames.hip, frames.knee, frames.ankle};
-  const int next_frames[3] = {frames.knee, frames.ankle, frames.foot};
-  Eigen::Vector3d lengths(leg.femur_m, leg.tibia_m, leg.tarsus_m);
+  lengths = Eigen::Vector3d(leg.femur_m, leg.tibia_m, leg.tarsus_m);
   std::vector<double> absolute[3] = {std::vector<double>(n, kNaN), std::vector<double>(n, kNaN),
                                      std::vector<double>(n, kNaN)};
   for (int s = 0; s < 3; ++s) {
@@ -138,9 +201,8 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
   // Ceres orders part of its work by the blocks' addresses (the covariance's columns), so
   // separate heap allocations, placed wherever the heap's state (and so other threads'
   // timing) puts them, changed the standard deviations in their 16th digit from run to run.
-  std::vector<double> frame_blocks(5 * static_cast<std::size_t>(n), 0.0);
-  std::vector<Eigen::Map<Eigen::Vector3d>> q;
-  std::vector<Eigen::Map<Eigen::Vector2d>> hip;
+  std::vector<double>& frame_blocks = u->frame_blocks;
+  frame_blocks.assign(5 * static_cast<std::size_t>(n), 0.0);
   q.reserve(n), hip.reserve(n);
   for (int k = 0; k < n; ++k) q.emplace_back(frame_blocks.data() + 3 * k);
   for (int k = 0; k < n; ++k) hip.emplace_back(frame_blocks.data() + 3 * n + 2 * k);
@@ -182,10 +244,29 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
     FillGaps(&hip_y);
   }
   for (int k = 0; k < n; ++k) hip[k] = Eigen::Vector2d(hip_x[k], hip_y[k]);
+}
 
-  // --- The problem -----------------------------------------------------------------------------
-  ceres::Problem problem;
-  std::vector<ceres::ResidualBlockId> marker_blocks;
+// Step 2, the problem: marker and segment-angle residuals, the angles' jerk and the hip's
+// acceleration priors, the joint limits, and the lengths no marker determines held.
+LengthFreedom SetUpProblem(const LegFitContext& c, LegFitUnknowns* u, ceres::Problem* problem_out,
+                           std::vector<ceres::ResidualBlockId>* marker_blocks_out) {
+  const DhChain& chain = c.chain;
+  const LegObservations& obs = c.obs;
+  const LegFitOptions& options = c.options;
+  const PlanarLeg& leg = c.leg;
+  const PlanarLegFrames& frames = c.frames;
+  const int n = c.n;
+  const double dt = c.dt;
+  const int* next_frames = c.next_frames;
+  Eigen::Vector3d& lengths = u->lengths;
+  std::vector<Eigen::Map<Eigen::Vector3d>>& q = u->q;
+  std::vector<Eigen::Map<Eigen::Vector2d>>& hip = u->hip;
+  ceres::Problem& problem = *problem_out;
+  std::vector<ceres::ResidualBlockId>& marker_blocks = *marker_blocks_out;
+  LengthFreedom freedom;
+  std::array<bool, 3>& fitted = freedom.fitted;
+  std::array<std::string, 3>& length_notes = freedom.notes;
+  std::vector<int>& held = freedom.held;
   for (const MarkerObservation& m : obs.markers) {
     const double sigma = m.sigma_m > 0 ? m.sigma_m : options.marker_sigma_m;
     marker_blocks.push_back(problem.AddResidualBlock(
@@ -222,9 +303,7 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
   // value rather than left for the solver to wander on.
   const char* segment_names[3] = {"femur", "tibiotarsus", "tarsometatarsus"};
   const char* distal_names[3] = {"knee", "ankle", "foot"};
-  std::array<bool, 3> fitted = {options.fit_link_lengths, options.fit_link_lengths,
-                                options.fit_link_lengths};
-  std::array<std::string, 3> length_notes;
+  fitted = {options.fit_link_lengths, options.fit_link_lengths, options.fit_link_lengths};
   for (int s = 0; s < 3; ++s) {
     const bool depends =
         std::any_of(obs.markers.begin(), obs.markers.end(),
@@ -239,7 +318,6 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
                         "subject file's value";
     }
   }
-  std::vector<int> held;
   for (int s = 0; s < 3; ++s) {
     if (fitted[s]) {
       problem.SetParameterLowerBound(lengths.data(), s, 0.2 * lengths[s]);
@@ -253,6 +331,10 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
     problem.SetManifold(lengths.data(), new ceres::SubsetManifold(3, held));
   }
 
+  return freedom;
+}
+
+ceres::Solver::Options SolverOptions(const LegFitOptions& options) {
   ceres::Solver::Options solver;
   // Each frame couples only to its neighbours and to the shared lengths: a banded system with
   // one dense border, which sparse Cholesky factors in linear time.
@@ -261,22 +343,29 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
   solver.function_tolerance = 1e-10;
   solver.gradient_tolerance = 1e-12;
   solver.parameter_tolerance = 1e-10;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
-  int iterations = static_cast<int>(summary.iterations.size());
+  return solver;
+}
 
-  // A marker's distance from the chain's prediction, metres.
-  auto marker_error = [&](const MarkerObservation& m) {
-    double x, y, angle;
-    PlanarFrame(leg, frames, m.chain_frame, lengths.data(), q[m.frame].data(), &x, &y, &angle);
-    const Eigen::Vector2d predicted =
-        hip[m.frame] + Eigen::Vector2d(x, y) + Eigen::Rotation2Dd(angle) * m.offset_m;
-    return (predicted - m.position_m).norm();
-  };
+// Step 3, outlier screening after the first solve; returns which markers were dropped and
+// adds the second solve's iterations.
+std::vector<bool> ScreenGrossErrors(const LegFitContext& c, const ceres::Solver::Options& solver,
+                                    const std::vector<ceres::ResidualBlockId>& marker_blocks,
+                                    LegFitUnknowns* u, ceres::Problem* problem_out,
+                                    ceres::Solver::Summary* summary_out, int* iterations_out) {
+  const DhChain& chain = c.chain;
+  const LegObservations& obs = c.obs;
+  const LegFitOptions& options = c.options;
+  const int n = c.n;
+  std::vector<Eigen::Map<Eigen::Vector3d>>& q = u->q;
+  std::vector<Eigen::Map<Eigen::Vector2d>>& hip = u->hip;
+  ceres::Problem& problem = *problem_out;
+  auto marker_error = [&](const MarkerObservation& m) { return MarkerError(c, *u, m); };
   // Gross errors: the Huber loss caps an outlier's pull but does not remove it, and with four
   // markers a frame a capped pull still turns that frame's angles by degrees. After the first
   // solve, markers far beyond the residuals' own spread are dropped and the fit is repeated.
   std::vector<bool> rejected(obs.markers.size(), false);
+  ceres::Solver::Summary& summary = *summary_out;
+  int& iterations = *iterations_out;
   if (options.reject_gross_errors) {
     std::vector<double> errors;
     for (const MarkerObservation& m : obs.markers) errors.push_back(marker_error(m));
@@ -318,7 +407,26 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
     }
   }
 
+  return rejected;
+}
+
+// Step 4, the result: lengths, angles, hip and foot paths, residuals per frame and overall,
+// the frames bridged or standing out.
+LegFitResult CollectResult(const LegFitContext& c, const LegFitUnknowns& u,
+                           const LengthFreedom& freedom, const std::vector<bool>& rejected,
+                           const ceres::Solver::Summary& summary, int iterations) {
+  const LegObservations& obs = c.obs;
+  const LegFitOptions& options = c.options;
+  const PlanarLeg& leg = c.leg;
+  const PlanarLegFrames& frames = c.frames;
+  const int n = c.n;
+  const Eigen::Vector3d& lengths = u.lengths;
+  const std::vector<Eigen::Map<Eigen::Vector3d>>& q = u.q;
+  const std::vector<Eigen::Map<Eigen::Vector2d>>& hip = u.hip;
+  auto marker_error = [&](const MarkerObservation& m) { return MarkerError(c, u, m); };
   LegFitResult result;
+  const std::array<bool, 3>& fitted = freedom.fitted;
+  const std::array<std::string, 3>& length_notes = freedom.notes;
   result.leg = obs.leg;
   result.link_lengths_m = lengths;
   result.iterations = iterations;
@@ -373,10 +481,26 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
       result.high_residual_frames.push_back(k);
   }
 
+  return result;
+}
+
+// Step 5, the uncertainty of the lengths and (when asked) of every frame's angles.
+void ComputeUncertainty(const LegFitContext& ctx, LegFitUnknowns* u, const LengthFreedom& freedom,
+                        ceres::Problem* problem_out, const ceres::Solver::Summary& summary,
+                        LegFitResult* result_out) {
+  const LegFitOptions& options = ctx.options;
+  const int n = ctx.n;
+  Eigen::Vector3d& lengths = u->lengths;
+  std::vector<Eigen::Map<Eigen::Vector3d>>& q = u->q;
+  std::vector<Eigen::Map<Eigen::Vector2d>>& hip = u->hip;
+  ceres::Problem& problem = *problem_out;
   // Uncertainties from the Jacobian at the optimum (robust loss applied), scaled by the
   // residuals' own spread (the assumed marker sigma may be off). The per-frame angle blocks
   // are where a gap shows: there only the jerk prior holds the angles, so their sd grows.
   // Bounds are ignored (an angle at its limit gets the unbounded sd).
+  LegFitResult& result = *result_out;
+  const std::array<bool, 3>& fitted = freedom.fitted;
+  const std::vector<int>& held = freedom.held;
   result.link_lengths_sd_m.setConstant(kNaN);
   result.q_sd.assign(n, Eigen::Vector3d::Constant(kNaN));
   std::vector<std::pair<const double*, const double*>> blocks;
@@ -437,6 +561,25 @@ LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
           "length is not determined by the markers and priors); uncertainties are NaN";
     }
   }
+}
+
+// The fit proper, on markers already screened for gross errors in time.
+LegFitResult FitScreened(const DhChain& chain, const LegObservations& obs,
+                         const LegFitOptions& options) {
+  const LegFitContext c = CheckedContext(chain, obs, options);
+  LegFitUnknowns u;
+  InitialGuess(c, &u);
+  ceres::Problem problem;
+  std::vector<ceres::ResidualBlockId> marker_blocks;
+  const LengthFreedom freedom = SetUpProblem(c, &u, &problem, &marker_blocks);
+  const ceres::Solver::Options solver = SolverOptions(options);
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  int iterations = static_cast<int>(summary.iterations.size());
+  const std::vector<bool> rejected =
+      ScreenGrossErrors(c, solver, marker_blocks, &u, &problem, &summary, &iterations);
+  LegFitResult result = CollectResult(c, u, freedom, rejected, summary, iterations);
+  ComputeUncertainty(c, &u, freedom, &problem, summary, &result);
   return result;
 }
 
