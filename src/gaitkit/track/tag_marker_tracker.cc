@@ -105,14 +105,15 @@ double TagMarkerTracker::Gate(const State& st) const {
   return options_.gate_px + std::min(grow, MaxStepPx() * (m + 1));
 }
 
-std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
-  Check(!bgr.empty() && (bgr.type() == CV_8UC3 || bgr.type() == CV_8UC1),
-        "tag tracker: expected a non-empty 8-bit BGR or grey frame");
+TagMarkerTracker::SearchPlan TagMarkerTracker::PlanSearch(const cv::Size& frame_size) const {
   const int n = static_cast<int>(markers_.size());
-  const double frame_area = double(bgr.cols) * bgr.rows;
-  std::vector<std::optional<Eigen::Vector2d>> prediction(n);
-  std::vector<double> gate(n, 0);
-  std::vector<Request> requests;  // one window per tag and reason, merged below
+  const double frame_area = double(frame_size.width) * frame_size.height;
+  SearchPlan plan;
+  std::vector<std::optional<Eigen::Vector2d>>& prediction = plan.prediction;
+  std::vector<double>& gate = plan.gate;
+  std::vector<Request>& requests = plan.requests;  // one window per tag and reason, merged below
+  prediction.resize(n);
+  gate.assign(n, 0);
   std::vector<bool> searched(n, false);
   std::vector<int> own_request(n, -1);  // index of the window around a tag's own prediction
   const double max_window_area = 0.5 * frame_area;  // beyond this the frame costs as much
@@ -185,9 +186,16 @@ std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
   }
   bool wants_full = false;
   for (int i = 0; i < n; ++i) wants_full |= !searched[i];
-  const bool full = wants_full && frame_ - last_full_frame_ >= options_.full_frame_interval;
+  plan.full = wants_full && frame_ - last_full_frame_ >= options_.full_frame_interval;
+  return plan;
+}
 
-  // Detections of each tag: from the whole frame, or from the windows it asked for.
+// Detections of each tag: from the whole frame, or from the windows it asked for (merged
+// where one search costs less than two).
+std::vector<std::vector<AprilTagDetection>> TagMarkerTracker::Detect(const cv::Mat& bgr,
+                                                                     SearchPlan* plan) {
+  const int n = static_cast<int>(markers_.size());
+  std::vector<Request>& requests = plan->requests;
   std::vector<std::vector<AprilTagDetection>> candidates(n);
   auto collect = [&](const std::vector<AprilTagDetection>& found, int detector,
                      const std::vector<int>& tags) {
@@ -201,7 +209,7 @@ std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
   };
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
-  if (full) {
+  if (plan->full) {
     last_full_frame_ = frame_;
     ++stats_.full_frame_searches;
     for (int d = 0; d < static_cast<int>(detectors_.size()); ++d) {
@@ -237,9 +245,16 @@ std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
       }
     }
   }
+  return candidates;
+}
 
+std::vector<std::optional<AprilTagDetection>> TagMarkerTracker::Choose(
+    const SearchPlan& plan, const std::vector<std::vector<AprilTagDetection>>& candidates) {
   // The best detection of each tag that passes its own gates: nearest the prediction, or
   // with the strongest decode when there is none.
+  const int n = static_cast<int>(markers_.size());
+  const std::vector<std::optional<Eigen::Vector2d>>& prediction = plan.prediction;
+  const std::vector<double>& gate = plan.gate;
   std::vector<std::optional<AprilTagDetection>> chosen(n);
   for (int i = 0; i < n; ++i) {
     const State& st = states_[i];
@@ -267,7 +282,13 @@ std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
       if (score < best) best = score, chosen[i] = d;
     }
   }
+  return chosen;
+}
 
+void TagMarkerTracker::DropLinkViolations(
+    std::vector<std::optional<AprilTagDetection>>* chosen_in_out) {
+  const int n = static_cast<int>(markers_.size());
+  std::vector<std::optional<AprilTagDetection>>& chosen = *chosen_in_out;
   // Rigid links: a pair of tags further apart (or closer) than the link allows means one of
   // them is wrong. Drop the tag in most such pairs (the weaker decode on a tie) until none
   // is left.
@@ -296,7 +317,11 @@ std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
     chosen[worst].reset();
     ++stats_.rejected_link;
   }
+}
 
+std::vector<TrackedTag> TagMarkerTracker::Update(
+    const std::vector<std::optional<AprilTagDetection>>& chosen) {
+  const int n = static_cast<int>(markers_.size());
   std::vector<TrackedTag> out(n);
   for (int i = 0; i < n; ++i) {
     State& st = states_[i];
@@ -324,6 +349,17 @@ std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
     st.missed = 0;
     st.edge_px = TagEdgePx(d);
   }
+  return out;
+}
+
+std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
+  Check(!bgr.empty() && (bgr.type() == CV_8UC3 || bgr.type() == CV_8UC1),
+        "tag tracker: expected a non-empty 8-bit BGR or grey frame");
+  SearchPlan plan = PlanSearch(bgr.size());
+  const std::vector<std::vector<AprilTagDetection>> candidates = Detect(bgr, &plan);
+  std::vector<std::optional<AprilTagDetection>> chosen = Choose(plan, candidates);
+  DropLinkViolations(&chosen);
+  std::vector<TrackedTag> out = Update(chosen);
   ++frame_;
   ++stats_.frames;
   return out;

@@ -103,6 +103,26 @@ class TagMarkerTracker {
     std::vector<int> tags;
   };
 
+  // Where each tag is looked for this frame: its predicted centre and gate, the windows
+  // (around its own prediction, or around a rigidly linked tag that is followed when it is
+  // lost), or the whole frame every full_frame_interval frames while some tag has no window.
+  struct SearchPlan {
+    std::vector<std::optional<Eigen::Vector2d>> prediction;
+    std::vector<double> gate;
+    std::vector<Request> requests;
+    bool full = false;
+  };
+  // The steps of Track, in order.
+  SearchPlan PlanSearch(const cv::Size& frame_size) const;
+  std::vector<std::vector<AprilTagDetection>> Detect(const cv::Mat& bgr, SearchPlan* plan);
+  // The best detection of each tag that passes its margin, size and gate checks.
+  std::vector<std::optional<AprilTagDetection>> Choose(
+      const SearchPlan& plan, const std::vector<std::vector<AprilTagDetection>>& candidates);
+  // Drops tags until every rigid link between chosen tags holds.
+  void DropLinkViolations(std::vector<std::optional<AprilTagDetection>>* chosen);
+  // The frame's result, and each tag's state (last sighting, velocity, size) moved on.
+  std::vector<TrackedTag> Update(const std::vector<std::optional<AprilTagDetection>>& chosen);
+
   std::optional<Eigen::Vector2d> Prediction(const State& st) const;
   double Gate(const State& st) const;
   double MaxStepPx() const;  // the fastest marker's step between frames
