@@ -5,4 +5,5 @@ gaitkit_add_library(camera
           camera_and_plane.cc
           scale_plane.cc
           plane_scale_uncertainty.cc
+          calibrate_run.cc
   DEPS gaitkit::util Eigen3::Eigen ${OpenCV_LIBS} apriltag::apriltag)
