@@ -1,7 +1,8 @@
 // gaitkit study study.csv -o OUT [-j N] [--profile P]: every trial of a manifest through
 // pipelines/Snakefile (Snakemake), then the study tables. Two internal steps the Snakefile
 // calls: --plan (the valid rows as JSON, the bad rows with their line and column) and
-// --gather (study/trials.csv, summary.csv, errors.csv, report.html).
+// --gather (study/trials.csv, summary.csv, errors.csv, report.html). The plan also lists the
+// shared calibration jobs of rows that give board views instead of camera.yaml / plane.yaml.
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -33,11 +34,43 @@ nlohmann::json PlanJson(const StudyManifest& m) {
   nlohmann::json plan = {{"manifest", fs::absolute(m.file).string()},
                          {"trials", nlohmann::json::array()},
                          {"errors", nlohmann::json::array()}};
+  const auto strings = [](const std::vector<fs::path>& paths) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const fs::path& p : paths) list.push_back(p.string());
+    return list;
+  };
   for (const StudyTrial& t : m.trials) {
-    nlohmann::json inputs = nlohmann::json::array();
-    for (const fs::path& p : t.Inputs()) inputs.push_back(p.string());
-    plan["trials"].push_back(
-        {{"id", t.id}, {"line", t.line}, {"args", t.RunArguments()}, {"inputs", inputs}});
+    plan["trials"].push_back({{"id", t.id},
+                              {"line", t.line},
+                              {"args", t.RunArguments()},
+                              {"inputs", strings(t.Inputs())},
+                              {"camera_job", t.camera_job},
+                              {"plane_job", t.plane_job}});
+  }
+  // The shared calibration jobs (io/study_calibration.h); paths of their outputs are relative
+  // to the output folder.
+  plan["cameras"] = nlohmann::json::array();
+  for (const StudyCameraJob& c : m.camera_jobs) {
+    plan["cameras"].push_back({{"id", c.id},
+                               {"board", c.board},
+                               {"images", strings(c.images)},
+                               {"inputs", strings(c.Inputs())},
+                               {"camera", c.CameraFile().string()},
+                               {"lines", c.lines}});
+  }
+  plan["planes"] = nlohmann::json::array();
+  for (const StudyPlaneJob& p : m.plane_jobs) {
+    StudyCameraJob camera_job;
+    camera_job.id = p.camera_job;
+    plan["planes"].push_back(
+        {{"id", p.id},
+         {"board", p.board},
+         {"image", p.image.string()},
+         {"camera_job", p.camera_job},
+         {"camera", p.camera_job.empty() ? p.camera.string() : camera_job.CameraFile().string()},
+         {"inputs", strings(p.Inputs())},
+         {"plane", p.PlaneFile().string()},
+         {"lines", p.lines}});
   }
   for (const StudyRowError& e : m.errors) {
     plan["errors"].push_back({{"line", e.line},

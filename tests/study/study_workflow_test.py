@@ -2,13 +2,15 @@
 """`gaitkit study` locally (Snakemake, 2 cores) on the three samples plus one broken row:
 three trials finish and the broken row reports its line and column; study/trials.csv equals
 each trial's summary.json; summary.csv's mean, SD and 95 % interval are recomputed here;
-touching one trial's input reruns only that trial and the study step."""
+touching one trial's input reruns only that trial and the study step. Then a second study
+whose rows calibrate from board views (tests/study/study_calibration.py)."""
 import os
 import re
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import study_calibration
 import study_common as sc
 
 
@@ -59,6 +61,11 @@ def body(gaitkit, source, root):
     rerun = sc.check_rerun(gaitkit, manifest, out, root, extra)
     print(f"local study of 3 samples: {seconds:.1f} s wall (2 cores), rerun of one trial "
           f"{rerun:.1f} s")
+    calibrated, recalibrated, compared = study_calibration.run_calibration_study(
+        gaitkit, source, root, extra)
+    print(f"study with shared board views: {calibrated:.1f} s wall (2 cores); {compared} "
+          f"summary.json numbers equal the manual calibrate + run; rerun after touching one "
+          f"view {recalibrated:.1f} s")
     return 0
 
 

@@ -13,6 +13,7 @@ gaitkit_add_library(io
     mot_writer.cc
     opensim_motion.cc
     point_mapping.cc
+    study_calibration.cc
     study_manifest.cc
     table_frames.cc
     trial_exports.cc

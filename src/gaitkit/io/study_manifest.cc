@@ -1,5 +1,6 @@
 #include "gaitkit/io/study_manifest.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -11,8 +12,9 @@ namespace gaitkit {
 namespace fs = std::filesystem;
 namespace {
 
-const std::set<std::string> kKnownColumns = {"trial", "subject", "video", "markers",  "camera",
-                                             "plane", "mapping", "fps",   "treadmill"};
+const std::set<std::string> kKnownColumns = {
+    "trial", "subject", "video",     "markers", "camera",           "plane",
+    "mapping", "fps",   "treadmill", "board",   "calibration_images", "plane_image"};
 
 std::string Trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -37,7 +39,17 @@ std::vector<std::string> StudyTrial::RunArguments() const {
   if (!video.empty()) args.insert(args.end(), {"--video", video.string()});
   if (!markers.empty()) args.insert(args.end(), {"--markers", markers.string()});
   if (!camera.empty()) args.insert(args.end(), {"--camera", camera.string()});
+  if (!camera_job.empty()) {
+    StudyCameraJob job;
+    job.id = camera_job;
+    args.insert(args.end(), {"--camera", job.CameraFile().string()});
+  }
   if (!plane.empty()) args.insert(args.end(), {"--plane", plane.string()});
+  if (!plane_job.empty()) {
+    StudyPlaneJob job;
+    job.id = plane_job;
+    args.insert(args.end(), {"--plane", job.PlaneFile().string()});
+  }
   if (!mapping.empty()) args.insert(args.end(), {"--mapping", mapping.string()});
   if (fps) {
     char text[32];
@@ -139,16 +151,81 @@ StudyManifest ReadStudyManifest(const fs::path& path) {
       fail(column.count("video") ? "video" : "markers",
            "empty; each trial needs a video (with camera and plane) or a markers file");
     }
-    const bool need_calibration = !cell("video").empty();
-    t.camera = file("camera", need_calibration && column.count("camera"));
-    t.plane = file("plane", need_calibration && column.count("plane"));
-    if (need_calibration && (!column.count("camera") || !column.count("plane"))) {
-      fail("video", "a video needs camera.yaml and plane.yaml, but the manifest has no '" +
-                        std::string(column.count("camera") ? "plane" : "camera") + "' column");
+    // Where the camera and the plane come from: given files, or board views calibrated by the
+    // workflow (io/study_calibration.h).
+    const std::string camera_cell = cell("camera"), plane_cell = cell("plane");
+    const std::string images_cell = cell("calibration_images"), plane_image_cell = cell("plane_image");
+    t.camera = file("camera", false);
+    t.plane = file("plane", false);
+    const fs::path plane_image = file("plane_image", false);
+    // The column to blame for a missing camera / plane: the first the header has.
+    auto present = [&](const char* a, const char* b) -> std::string {
+      if (column.count(a)) return a;
+      if (column.count(b)) return b;
+      return column.count("video") ? "video" : "markers";
+    };
+    if (!camera_cell.empty() && !images_cell.empty()) {
+      fail("calibration_images",
+           "both camera and calibration_images are given; a row gives its camera.yaml or the "
+           "board views to calibrate it from, not both");
     }
-    if (t.camera.empty() != t.plane.empty() && cell("camera").empty() != cell("plane").empty()) {
-      fail(cell("camera").empty() ? "camera" : "plane",
+    if (!plane_cell.empty() && !plane_image_cell.empty()) {
+      fail("plane_image",
+           "both plane and plane_image are given; a row gives its plane.yaml or the board "
+           "image to calibrate it from, not both");
+    }
+    if (!images_cell.empty() && !plane_cell.empty()) {
+      fail("plane",
+           "a plane.yaml belongs to the camera.yaml it was calibrated with; with "
+           "calibration_images give plane_image (the board lying on the walking plane)");
+    }
+    const bool has_camera = !camera_cell.empty() || !images_cell.empty();
+    const bool has_plane = !plane_cell.empty() || !plane_image_cell.empty();
+    if (!cell("video").empty()) {
+      if (!has_camera) {
+        fail(present("camera", "calibration_images"),
+             column.count("camera") || column.count("calibration_images")
+                 ? "empty; a video needs camera.yaml (camera) or board views "
+                   "(calibration_images)"
+                 : "a video needs camera.yaml and plane.yaml, but the manifest has no 'camera' "
+                   "or 'calibration_images' column");
+      }
+      if (!has_plane) {
+        fail(present("plane", "plane_image"),
+             column.count("plane") || column.count("plane_image")
+                 ? "empty; a video needs plane.yaml (plane) or an image of the board on the "
+                   "walking plane (plane_image)"
+                 : "a video needs camera.yaml and plane.yaml, but the manifest has no 'plane' "
+                   "or 'plane_image' column");
+      }
+    } else if (has_camera != has_plane) {
+      fail(has_camera ? present("plane", "plane_image") : present("camera", "calibration_images"),
            "camera and plane go together (the plane is calibrated with the camera)");
+    }
+    std::vector<fs::path> images;
+    if (!images_cell.empty()) {
+      std::string error;
+      if (auto listed = ListCalibrationImages(base, images_cell, &error)) {
+        images = *listed;
+      } else {
+        fail("calibration_images", error);
+      }
+    }
+    std::string board;
+    if (!images_cell.empty() || !plane_image_cell.empty()) {
+      const std::string board_cell = cell("board");
+      if (board_cell.empty()) {
+        fail(present("board", images_cell.empty() ? "plane_image" : "calibration_images"),
+             std::string(column.count("board") ? "empty" : "no 'board' column") +
+                 "; board views need the board: an inline spec such as checkerboard:9x6:20 "
+                 "(inner corners, square mm) or a board file (calib/boards/*.yaml)");
+      } else {
+        try {
+          board = ResolveStudyBoard(base, board_cell);
+        } catch (const Error& e) {
+          fail("board", e.what());
+        }
+      }
     }
     t.mapping = file("mapping", false);
     if (const std::string fps = cell("fps"); !fps.empty()) {
@@ -171,6 +248,29 @@ StudyManifest ReadStudyManifest(const fs::path& path) {
     }
     for (const std::string& name : m.free_columns) t.free.emplace_back(name, cell(name));
     if (row_errors.empty()) {
+      if (!images.empty()) {
+        t.camera_job = StudyCameraJobId(board, images);
+        auto job = std::find_if(m.camera_jobs.begin(), m.camera_jobs.end(),
+                                [&](const StudyCameraJob& j) { return j.id == t.camera_job; });
+        if (job == m.camera_jobs.end()) {
+          m.camera_jobs.push_back({t.camera_job, board, images, {}});
+          job = m.camera_jobs.end() - 1;
+        }
+        job->lines.push_back(t.line);
+      }
+      if (!plane_image.empty()) {
+        // Keyed by what it is calibrated against: the camera job, or the given camera.yaml.
+        t.plane_job = StudyPlaneJobId(board, plane_image,
+                                      t.camera_job.empty() ? t.camera.string() : t.camera_job);
+        auto job = std::find_if(m.plane_jobs.begin(), m.plane_jobs.end(),
+                                [&](const StudyPlaneJob& j) { return j.id == t.plane_job; });
+        if (job == m.plane_jobs.end()) {
+          m.plane_jobs.push_back({t.plane_job, board, plane_image, t.camera_job,
+                                  t.camera_job.empty() ? t.camera : fs::path(), {}});
+          job = m.plane_jobs.end() - 1;
+        }
+        job->lines.push_back(t.line);
+      }
       m.trials.push_back(t);
     } else {
       for (StudyRowError& e : row_errors) e.trial_id = t.id;

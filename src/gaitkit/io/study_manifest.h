@@ -8,6 +8,20 @@
 //   markers    existing points (markers.csv, DeepLabCut CSV, DLTdv xypts CSV)
 //   camera     camera.yaml   } needed with a video, or with pixel points
 //   plane      plane.yaml    }
+//
+// or, instead of those files, the board views to calibrate from (io/study_calibration.h;
+// pipelines/Snakefile calibrates each distinct set once and shares it between the rows):
+//   calibration_images  a folder of intrinsic board views, or a glob (calib/day1/*.jpg):
+//                       `gaitkit calibrate intrinsics` -> camera.yaml (at least 4 views)
+//   plane_image         one image of the board lying on the walking plane:
+//                       `gaitkit calibrate plane` -> plane.yaml (with calibration_images, or
+//                       with a given camera.yaml)
+//   board               the board of both: an inline spec (checkerboard:9x6:20) or a board
+//                       file (calib/boards/*.yaml)
+// A row gives camera or calibration_images, plane or plane_image, never both of a pair; a
+// plane.yaml cannot go with calibration_images (it belongs to the camera.yaml it was made
+// with).
+//
 //   mapping    optional: the DeepLabCut / DLTdv mapping file
 //   fps        optional: the frame rate of imported points
 //   treadmill  optional: none (the default), auto, or a belt speed in mm/s
@@ -15,13 +29,16 @@
 // Every other column is free (bird, condition, date, ...) and is carried into the study
 // tables and grouped over. Paths are relative to the manifest's folder. A row that is wrong
 // (an empty required cell, a file that does not exist, both a video and markers, a repeated
-// trial id) is kept out with an error naming its line and column; the other rows still run.
+// trial id, a glob that matches nothing, both a camera.yaml and board views) is kept out
+// with an error naming its line and column; the other rows still run.
 
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "gaitkit/io/study_calibration.h"
 
 namespace gaitkit {
 
@@ -32,8 +49,13 @@ struct StudyTrial {
   std::optional<double> fps;
   std::string treadmill = "none";
   std::vector<std::pair<std::string, std::string>> free;  // free column name, cell
+  // With board views instead of camera / plane files: the ids of its shared calibration jobs
+  // (StudyManifest::camera_jobs / plane_jobs); camera / plane are then empty.
+  std::string camera_job, plane_job;
 
-  // The `gaitkit run` arguments of this trial (without -o), and every input file.
+  // The `gaitkit run` arguments of this trial (without -o), and every input file. A
+  // calibration job's camera.yaml / plane.yaml is named relative to the study's output folder
+  // (StudyCameraJob::CameraFile); those and the board views are not among Inputs().
   std::vector<std::string> RunArguments() const;
   std::vector<std::filesystem::path> Inputs() const;
 };
@@ -51,6 +73,9 @@ struct StudyManifest {
   std::vector<std::string> free_columns;  // in header order
   std::vector<StudyTrial> trials;         // the rows that can run
   std::vector<StudyRowError> errors;      // the rows that cannot
+  // The calibration jobs of the rows that can run, each once, in the order rows first use them.
+  std::vector<StudyCameraJob> camera_jobs;
+  std::vector<StudyPlaneJob> plane_jobs;
 };
 
 // Throws Error (naming the file and line) only when the file as a whole is unusable: missing,
