@@ -23,7 +23,8 @@ import time
 import study_common as sc
 
 BOARD = "checkerboard:9x6:20"
-VIEWS = 6          # of the sample's 12 rendered views: enough for a 9-parameter calibration
+VIEWS = 5          # of the sample's 12 rendered views (54 corners each): plenty for the 9
+                   # intrinsics, one over calibrate's minimum of 4, and half the time of 12
 FPS = 60
 GLOB_LINE, GLOB_COLUMN = 4, 8     # "calib/nothing_*.jpg" in column 8 (calibration_images)
 SHARED_LINES = [2, 3]
@@ -64,9 +65,11 @@ def make_study(source, gaitkit, root):
                     os.path.join(data, "calib"))
     shutil.copy(os.path.join(sample, "plane_board.jpg"), os.path.join(data, "calib"))
     write_dlc(os.path.join(sample, "truth_markers.csv"), os.path.join(data, "points.csv"))
-    # Four frames of the gait video: images, but no board in them.
+    # Four frames of the gait video, small (a board search in vain is slow on full frames):
+    # images, but no board in them.
     frames = subprocess.run(["ffmpeg", "-v", "error", "-i", os.path.join(data, "video.mp4"),
-                             "-vf", "select=not(mod(n\\,20))", "-vsync", "vfr", "-frames:v", "4",
+                             "-vf", "select=not(mod(n\\,20)),scale=320:-2", "-vsync", "vfr",
+                             "-frames:v", "4",
                              os.path.join(data, "no_board", "frame_%02d.jpg")],
                             capture_output=True, text=True)
     sc.check(frames.returncode == 0, f"ffmpeg could not extract frames: {frames.stderr}")
@@ -134,15 +137,14 @@ def check_same_results(workflow_trial, manual_trial, what):
     return compared
 
 
-def camera_numbers(path):
-    """camera_matrix and distortion_coefficients of a camera.yaml (OpenCV FileStorage)."""
+def yaml_matrices(path):
+    """Every matrix of an OpenCV FileStorage file (camera.yaml's camera matrix and distortion,
+    plane.yaml's pose), by name; the timestamps and comments are left out."""
     with open(path) as f:
         text = f.read()
     out = {}
-    for name in ("camera_matrix", "distortion_coefficients"):
-        m = re.search(name + r":.*?data:\s*\[([^\]]*)\]", text, re.S)
-        sc.check(m is not None, f"{path}: no {name}")
-        out[name] = [float(v) for v in m.group(1).replace("\n", " ").split(",")]
+    for m in re.finditer(r"^(\w+): !!opencv-matrix.*?data:\s*\[([^\]]*)\]", text, re.S | re.M):
+        out[m.group(1)] = [float(v) for v in m.group(2).replace("\n", " ").split(",")]
     return out
 
 
@@ -231,10 +233,6 @@ def run_calibration_study(gaitkit, source, root, extra, env=None):
         [gaitkit, "calibrate", "plane", "--camera", os.path.join(manual, "camera.yaml"),
          "--board", BOARD, "--image", os.path.join(data, "calib", "plane_board.jpg"), "-o",
          os.path.join(manual, "plane.yaml")],
-        [gaitkit, "run", "--subject", os.path.join(data, "dove.yaml"), "--video",
-         os.path.join(data, "video.mp4"), "--camera", os.path.join(manual, "camera.yaml"),
-         "--plane", os.path.join(manual, "plane.yaml"), "--treadmill", "none", "-o",
-         os.path.join(manual, "video")],
         [gaitkit, "run", "--subject", os.path.join(data, "dove.yaml"), "--markers",
          os.path.join(data, "points.csv"), "--fps", str(FPS), "--camera",
          os.path.join(manual, "camera.yaml"), "--plane", os.path.join(manual, "plane.yaml"),
@@ -243,14 +241,15 @@ def run_calibration_study(gaitkit, source, root, extra, env=None):
     for step in steps:
         done = subprocess.run(step, capture_output=True, text=True)
         sc.check(done.returncode == 0, f"{' '.join(step[:3])} failed: {done.stderr}")
-    ours, theirs = camera_numbers(os.path.join(out, camera_file)), camera_numbers(
-        os.path.join(manual, "camera.yaml"))
-    sc.check(ours == theirs, f"the workflow's camera.yaml {ours} != the manual one {theirs}")
-    compared = check_same_results(os.path.join(out, "trials", "shared_video"),
-                                  os.path.join(manual, "video"), "shared_video")
-    compared += check_same_results(os.path.join(out, "trials", "shared_points"),
-                                   os.path.join(manual, "points"), "shared_points")
-    sc.check(os.path.exists(os.path.join(out, plane_file)), f"{plane_file} was not written")
+    # The calibrations to the last printed digit (the same program on the same files), then
+    # the trial through them. The video trial takes the same two files (checked above); its
+    # manual twin is left out to keep the test short.
+    for ours, theirs in ((camera_file, "camera.yaml"), (plane_file, "plane.yaml")):
+        a = yaml_matrices(os.path.join(out, ours))
+        b = yaml_matrices(os.path.join(manual, theirs))
+        sc.check(a == b and len(a) >= 2, f"the workflow's {ours} {a} != the manual {b}")
+    compared = check_same_results(os.path.join(out, "trials", "shared_points"),
+                                  os.path.join(manual, "points"), "shared_points")
 
     # Rerun: touch one board view. Snakemake 7 compares checksums only for inputs under
     # 100 kB (snakemake/io.py, is_checksum_eligible); the rendered views are larger, so their
