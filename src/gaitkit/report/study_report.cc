@@ -96,7 +96,7 @@ std::string CurvesSvg(const std::vector<std::pair<std::string, Curves>>& trials,
   for (int t = 0; t <= 4; ++t) {
     const double v = lo + (hi - lo) * t / 4.0;
     svg << "<text x='" << left - 4 << "' y='" << y(v) + 4 << "' font-size='10' text-anchor='end'>"
-        << Fixed(v, 0) << "</text>";
+        << Fixed(std::round(v) + 0.0, 0) << "</text>";  // + 0.0: "0", never "-0"
     svg << "<text x='" << x(25.0 * t) << "' y='" << h - bottom + 14
         << "' font-size='10' text-anchor='middle'>" << 25 * t << "</text>";
   }
@@ -149,13 +149,26 @@ std::string StudyReportHtml(const StudyManifest& manifest,
   out << "<h1>Study " << Html(manifest.file.filename().string()) << "</h1>\n";
   out << "<p>" << results.size() + manifest.errors.size() << " rows: " << results.size()
       << " trials run, " << ok << " finished, " << flagged << " flagged; " << manifest.errors.size()
-      << " manifest errors. Source: " << Html(manifest.file.string())
+      << (manifest.errors.size() == 1 ? " manifest error" : " manifest errors")
+      << ". Source: " << Html(manifest.file.string())
       << ". Tables: <a href='trials.csv'>trials.csv</a>, <a href='summary.csv'>summary.csv</a>, "
       << "<a href='errors.csv'>errors.csv</a>.</p>\n";
 
   if (!manifest.errors.empty()) {
     out << "<h2 id='manifest-errors'>Rows that could not run</h2><ul class='err'>\n";
     for (const StudyRowError& e : manifest.errors) out << "<li>" << Html(e.message) << "</li>\n";
+    out << "</ul>\n";
+  }
+
+  // The failed trials' errors, where they are read first (the table's last column is often
+  // off screen): a failed run, or a failed calibration of its board views.
+  if (ok < static_cast<int>(results.size())) {
+    out << "<h2 id='failed-trials'>Trials that failed</h2><ul class='err'>\n";
+    for (const StudyTrialResult* r : order) {
+      if (r->status == "ok") continue;
+      out << "<li><b>" << Html(r->trial.id) << "</b> (line " << r->trial.line
+          << "): " << Html(r->error) << "</li>\n";
+    }
     out << "</ul>\n";
   }
 
