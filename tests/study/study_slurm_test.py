@@ -2,12 +2,15 @@
 """The study workflow through pipelines/profiles/slurm on a one-node SLURM cluster that this
 test starts on localhost (tests/study/slurm_cluster.py) and shuts down: the same checks as the
 local test (three trials, the broken row's line and column, trials.csv = summary.json, the
-rerun of one trial). Skipped (exit 77) with the reason when the daemons cannot run here."""
+rerun of one trial), then the study whose rows calibrate from shared board views
+(tests/study/study_calibration.py), its calibrations as SLURM jobs of their own. Skipped
+(exit 77) with the reason when the daemons cannot run here."""
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import slurm_cluster
+import study_calibration
 import study_common as sc
 
 SKIP = 77
@@ -34,6 +37,19 @@ def body(gaitkit, source, root):
         rerun = sc.check_rerun(gaitkit, manifest, out, root, extra, env)
         print(f"SLURM study of 3 samples: {seconds:.1f} s wall (one job per trial), rerun of one "
               f"trial {rerun:.1f} s")
+        # Board views calibrated in the workflow, as SLURM jobs of their own: 2 camera and 2
+        # plane calibrations and 4 trials, then (after a board view is touched) 1 + 1 + 2 again.
+        calibrated, recalibrated, compared = study_calibration.run_calibration_study(
+            gaitkit, source, root, extra, env)
+        logs = os.path.join(root, "calibration_study", "out", "logs", "slurm")
+        jobs = sorted(os.listdir(logs))
+        for rule, count in (("calibrate_camera", 3), ("calibrate_plane", 3), ("trial", 6)):
+            found = [j for j in jobs if j.startswith(rule + "-")]
+            sc.check(len(found) == count, f"expected {count} SLURM jobs of rule {rule}, found "
+                                          f"{found}")
+        print(f"SLURM study with shared board views: {calibrated:.1f} s wall; {compared} "
+              f"summary.json numbers equal the manual calibrate + run; rerun after touching one "
+              f"view {recalibrated:.1f} s")
         return 0
     finally:
         cluster.stop()
