@@ -14,6 +14,8 @@ set(GAITKIT_FUZZ_TARGETS
   board_spec
   point_mapping
   pixels_csv
+  trial_yaml
+  study_csv
 )
 foreach(target ${GAITKIT_FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_${target}.cc)

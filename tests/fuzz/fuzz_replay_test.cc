@@ -13,15 +13,18 @@
 #include <sstream>
 
 #include "camera/temp_dir.h"
+#include "fuzz_trial_files.h"
 #include "gaitkit/camera/board.h"
 #include "gaitkit/camera/camera_file.h"
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/config/scene_config.h"
 #include "gaitkit/config/subject.h"
+#include "gaitkit/config/trial_config.h"
 #include "gaitkit/io/deeplabcut_csv.h"
 #include "gaitkit/io/dltdv_xypts.h"
 #include "gaitkit/io/opensim_motion.h"
 #include "gaitkit/io/point_mapping.h"
+#include "gaitkit/io/study_manifest.h"
 #include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
@@ -50,6 +53,11 @@ fs::path AsFile(const std::string& text, const std::string& suffix) {
   const fs::path p = TempDir() / ("input" + std::to_string(count++) + suffix);
   std::ofstream(p, std::ios::binary) << text;
   return p;
+}
+
+const fuzz::TrialFilesDir& TrialFiles() {
+  static const fuzz::TrialFilesDir dir;
+  return dir;
 }
 
 using Reader = std::function<void(const std::string& text)>;
@@ -84,6 +92,17 @@ const std::map<std::string, Reader>& Readers() {
          ParsePointMapping(t, "<fuzz>", subject);
        }},
       {"pixels_csv", [](const std::string& t) { ReadPixelsCsv(AsFile(t, ".csv").string()); }},
+      // Beside the files their seeds name (fuzz_trial_files.h), as in the fuzz targets.
+      {"trial_yaml",
+       [](const std::string& t) {
+         LoadTrialConfig(TrialFiles().Write("trial.yaml", t.data(), t.size()));
+       }},
+      {"study_csv",
+       [](const std::string& t) {
+         const StudyManifest m =
+             ReadStudyManifest(TrialFiles().Write("study.csv", t.data(), t.size()));
+         for (const StudyTrial& trial : m.trials) (void)trial.RunArguments();
+       }},
   };
   return readers;
 }
@@ -119,7 +138,7 @@ void Replay(const std::string& folder, bool must_refuse) {
   }
   std::cout << folder << ": " << inputs << " inputs replayed\n";
   if (folder == "corpus") {
-    EXPECT_GE(inputs, 12);  // at least one seed per target
+    EXPECT_GE(inputs, 14);  // at least one seed per target
   }
 }
 

@@ -1,0 +1,3 @@
+subject: subject.yaml
+video: clip.mp4
+markers: points.csv
