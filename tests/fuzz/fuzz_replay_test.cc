@@ -102,6 +102,9 @@ const std::map<std::string, Reader>& Readers() {
          const StudyManifest m =
              ReadStudyManifest(TrialFiles().Write("study.csv", t.data(), t.size()));
          for (const StudyTrial& trial : m.trials) (void)trial.RunArguments();
+         // A manifest refuses a bad row by listing it in `errors` (the other rows still run),
+         // so that is what "refused" means for this reader.
+         if (!m.errors.empty()) throw Error(m.errors.front().message);
        }},
   };
   return readers;

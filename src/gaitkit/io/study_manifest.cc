@@ -92,11 +92,15 @@ StudyManifest ReadStudyManifest(const fs::path& path) {
     auto fail = [&](const std::string& name, const std::string& what) {
       StudyRowError e;
       e.line = line.number;
-      e.column = name.empty() ? 0 : column.at(name) + 1;
+      // A check may name a column the header lacks (camera without plane): the row is wrong,
+      // not the reader (fuzz regression study_csv/plane_without_camera_column.csv).
+      const auto at = name.empty() ? column.end() : column.find(name);
+      e.column = at == column.end() ? 0 : at->second + 1;
       e.column_name = name;
       e.message = where + ": " +
-                  (name.empty() ? std::string()
-                                : "column " + std::to_string(e.column) + " (" + name + "): ") +
+                  (name.empty()   ? std::string()
+                   : e.column > 0 ? "column " + std::to_string(e.column) + " (" + name + "): "
+                                  : "no '" + name + "' column: ") +
                   what;
       row_errors.push_back(e);
     };
