@@ -47,7 +47,9 @@ SyntheticResult CalibrateRendered(const Board& board, const std::vector<Eigen::I
     // they miss the targets of ExpectAccurate (measured: checkerboard 11x8 cx +2.07 px > 1.5;
     // charuco 10x7 fx +0.39 % > 0.2 %, true corners 0.150 px > 0.1; aprilgrid 5x4 cx -2.00 px,
     // true corners 0.103 px). With 20 views the principal point and focal length are not
-    // determined to those targets at that noise.
+    // determined to those targets at that noise. CheckerboardRenderedViewsWithCornerNoise...
+    // holds the 0.3 px case to the calibration's own reported sd instead (cx +2.07 px against
+    // an sd of 2.93 px: 0.7 sd).
     std::normal_distribution<float> noise(0.0f, static_cast<float>(corner_noise_px));
     for (cv::Point2f& p : detection->corners_px) p += cv::Point2f(noise(rng), noise(rng));
     for (std::size_t k = 0; k < detection->corner_ids.size(); ++k) {
@@ -109,6 +111,31 @@ TEST(IntrinsicCalibrationTest, CheckerboardRenderedViews) {
   const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.0);
   EXPECT_EQ(r.calibration.views_used, static_cast<int>(poses.size()));
   ExpectAccurate(r);
+}
+
+// The rendered checkerboard again with the 0.3 px corner noise of a real detector on top.
+// With these 20-odd views the fixed targets (1.5 px, 0.2 %) are not what that noise
+// allows (measured in an earlier wave: cx +2.07 px), so the honest expectation is the
+// calibration's own uncertainty: each of fx, fy, cx, cy within 3 of the standard deviations
+// it reports (OpenCV's, from the Jacobian and the residual), the reprojection RMS that of the
+// noise (0.3·√2 per corner plus the detector's ~0.05, less the fitted degrees of freedom:
+// within 0.33-0.50 px), and the true corners still re-projected within 0.3 px RMS
+// (one noise sd: the estimate's error, not the noise itself).
+TEST(IntrinsicCalibrationTest, CheckerboardRenderedViewsWithCornerNoiseWithinReportedSd) {
+  const Board board = ParseBoard("checkerboard:11x8:16");
+  const auto poses = CalibrationPoses(TrueCamera(), board, 0.40, 35, /*whole_board=*/true, 2);
+  const SyntheticResult r = CalibrateRendered(board, poses, 3.0, 0.3);
+  const CameraModel truth = TrueCamera();
+  const CameraModel& c = r.calibration.camera;
+  const auto& sd = r.calibration.std_dev;
+  std::printf("sd: fx %.3f %% cx %.2f px cy %.2f px\n", 100 * sd[0] / truth.fx, sd[2], sd[3]);
+  EXPECT_GT(r.calibration.rms_px, 0.33);
+  EXPECT_LT(r.calibration.rms_px, 0.50);
+  EXPECT_LT(std::abs(c.fx - truth.fx), 3 * sd[0]);
+  EXPECT_LT(std::abs(c.fy - truth.fy), 3 * sd[1]);
+  EXPECT_LT(std::abs(c.cx - truth.cx), 3 * sd[2]);
+  EXPECT_LT(std::abs(c.cy - truth.cy), 3 * sd[3]);
+  EXPECT_LT(r.true_corner_rms_px, 0.3);
 }
 
 TEST(IntrinsicCalibrationTest, CharucoRenderedViewsPartialViewsCount) {

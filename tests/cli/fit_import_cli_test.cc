@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -41,20 +43,26 @@ std::vector<gaitkit::MarkerRow> Truth() {
   return gaitkit::ReadMarkersCsv(kSource + "/sample_videos/dove_slow/truth_markers.csv");
 }
 
-// fit.json's link lengths within 1 % of truth.json's (noise-free pixels through the sample
-// calibration land within 0.05 %; the import test prints the values).
+// fit.json's link lengths within 0.05 % of truth.json's. The pixels are noise-free (the
+// truth's markers through the sample calibration, at the files' 4 decimals), so what is left
+// is the fit's own convergence and the legs' assumed lateral offsets: measured worst -0.027 %
+// (tarsometatarsus 32.891 mm vs 32.9, the same numbers as point_import_test's); a wrong
+// calibration scale, mapping or frame rate moves the lengths by whole percent.
 void ExpectTruthLengths(const fs::path& dir) {
   std::ifstream truth_in(kSource + "/sample_videos/dove_slow/truth.json");
   const nlohmann::json truth = nlohmann::json::parse(truth_in)["summary"]["link_lengths_mm"];
   std::ifstream fit_in(dir / "fit.json");
   const nlohmann::json fit = nlohmann::json::parse(fit_in)["legs"];
+  double worst = 0;
   for (const char* leg : {"left", "right"}) {
     for (const char* segment : {"femur", "tibiotarsus", "tarsometatarsus"}) {
       const double expected = truth[leg][segment].get<double>();
-      EXPECT_NEAR(fit[leg]["link_lengths_mm"][segment].get<double>(), expected, 0.01 * expected)
-          << leg << " " << segment;
+      const double got = fit[leg]["link_lengths_mm"][segment].get<double>();
+      EXPECT_NEAR(got, expected, 0.0005 * expected) << leg << " " << segment;
+      if (std::abs(got / expected - 1) > std::abs(worst)) worst = got / expected - 1;
     }
   }
+  std::printf("%s: worst link length %+.4f %% of truth\n", dir.filename().c_str(), 100 * worst);
 }
 
 TEST(FitImportCliTest, DeepLabCutCsvWithTheSampleCalibration) {

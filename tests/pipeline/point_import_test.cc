@@ -428,9 +428,10 @@ void ExpectTruthLinkLengths(const std::vector<MarkerRow>& rows, const std::strin
   for (const LegFitResult& leg : fit.legs) {
     for (int s = 0; s < 3; ++s) {
       const double expected_mm = truth[leg.leg][names[s]].get<double>();
-      // 1 %: the sample calibration's scale error and the legs' assumed lateral offsets
-      // leave well under that on noise-free pixels (the sample fit test's target).
-      EXPECT_NEAR(leg.link_lengths_m[s] * 1e3, expected_mm, 0.01 * expected_mm)
+      // 0.05 %: on noise-free pixels the sample calibration's scale error and the legs'
+      // assumed lateral offsets leave at most -0.027 % (measured: tarsometatarsus 32.891 mm
+      // vs 32.9, both importers); a wrong pixel convention or mapping moves whole percent.
+      EXPECT_NEAR(leg.link_lengths_m[s] * 1e3, expected_mm, 0.0005 * expected_mm)
           << what << " " << leg.leg << " " << names[s];
     }
     std::printf("%s %s: %.3f %.3f %.3f mm (truth 43.8 61.7 32.9), RMS %.3f mm\n", what.c_str(),

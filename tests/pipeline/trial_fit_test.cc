@@ -39,10 +39,16 @@ TEST(TrialFitTest, DoveSlowTruthMarkers) {
   const TrialFit& fit = run.fit;
   EXPECT_FALSE(fit.right_to_left);
   ASSERT_EQ(fit.legs.size(), 2u);
+  // truth.json's link lengths (the scene's, exact). The truth markers are the exact plane
+  // positions at the file's 4 decimals (0.1 µm), so the fit should recover them to its own
+  // convergence: held to 0.05 %, as the import tests; printed for the record.
   const double truth[3] = {0.0438, 0.0617, 0.0329};
   for (const LegFitResult& leg : fit.legs) {
+    std::printf("%s: %.4f %.4f %.4f mm (truth 43.8 61.7 32.9)\n", leg.leg.c_str(),
+                leg.link_lengths_m[0] * 1e3, leg.link_lengths_m[1] * 1e3,
+                leg.link_lengths_m[2] * 1e3);
     for (int s = 0; s < 3; ++s)
-      EXPECT_NEAR(leg.link_lengths_m[s], truth[s], 0.01 * truth[s]) << leg.leg;
+      EXPECT_NEAR(leg.link_lengths_m[s], truth[s], 0.0005 * truth[s]) << leg.leg;
     int down = 0;
     for (bool c : run.gait.legs[&leg - &fit.legs[0]].contacts.contact) down += c;
     EXPECT_GT(down, 20) << leg.leg;  // the feet do stand on the floor for part of the clip
