@@ -28,6 +28,36 @@ TEST(SavitzkyGolayTest, ReproducesPolynomialsUpToItsOrderExactly) {
   }
 }
 
+// The classic tabulated Savitzky-Golay weights (Savitzky & Golay 1964; any table of them),
+// read off as the centred response to a unit impulse at each window position (sample rate
+// 1/s, so rate and acceleration are per sample and per sample²): the 5-point quadratic smooth
+// (-3, 12, 17, 12, -3)/35, its second derivative (2, -1, -2, -1, 2)/7, the 7-point quadratic
+// first derivative (-3, -2, -1, 0, 1, 2, 3)/28 and the 7-point cubic smooth
+// (-2, 3, 6, 7, 6, 3, -2)/21. Exact rationals, so 1e-12 is rounding only.
+TEST(SavitzkyGolayTest, CentredWeightsAreTheTabulatedCoefficients) {
+  auto centred = [](int half_width, int order, int which) {
+    const SavitzkyGolay filter({half_width, order, 1.0});
+    const int len = filter.WindowLength();
+    std::vector<double> weights;
+    for (int k = 0; k < len; ++k) {
+      std::vector<double> impulse(len, 0.0);
+      impulse[k] = 1.0;
+      const SmoothedSignal s = filter.Apply(impulse);
+      const std::vector<double>& out = which == 0 ? s.value : which == 1 ? s.rate : s.acceleration;
+      weights.push_back(out[half_width]);
+    }
+    return weights;
+  };
+  auto expect = [](const std::vector<double>& got, std::vector<double> numerators, double den) {
+    ASSERT_EQ(got.size(), numerators.size());
+    for (std::size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], numerators[k] / den, 1e-12) << k;
+  };
+  expect(centred(2, 2, 0), {-3, 12, 17, 12, -3}, 35);
+  expect(centred(2, 2, 2), {2, -1, -2, -1, 2}, 7);
+  expect(centred(3, 2, 1), {-3, -2, -1, 0, 1, 2, 3}, 28);
+  expect(centred(3, 3, 0), {-2, 3, 6, 7, 6, 3, -2}, 21);
+}
+
 // A 2 Hz swing (a stride frequency) sampled at 60 fps with the dove's 12 Hz cutoff keeps its
 // rate within 1 %; the acceleration, which a cubic window fits only to second order, is
 // attenuated by 3.5 % there (hence 5 %): the smoother's price, stated in the energy output.

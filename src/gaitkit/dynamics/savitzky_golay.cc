@@ -21,14 +21,19 @@ void SavitzkyGolayOptions::Check() const {
 SavitzkyGolay::SavitzkyGolay(const SavitzkyGolayOptions& options) : options_(options) {
   options_.Check();
   const int m = options_.half_width, n = options_.order, len = 2 * m + 1;
-  // Vandermonde of the window about its centre; the pseudo-inverse maps samples to the local
-  // polynomial's coefficients, from which each evaluation point's value and derivatives follow.
+  // Vandermonde of the window about its centre; its least-squares inverse maps samples to the
+  // local polynomial's coefficients, from which each evaluation point's value and derivatives
+  // follow. The Vandermonde has full column rank (2M+1 > N distinct nodes), so a plain
+  // Householder QR solve against the identity gives (VᵀV)⁻¹Vᵀ, the same as the pseudo-inverse,
+  // without the rank-revealing complete orthogonal decomposition (Eigen 3.4's
+  // completeOrthogonalDecomposition().pseudoInverse() was where the sanitizer build reported a
+  // heap-buffer-overflow, issue 17; see the known-coefficient test).
   Eigen::MatrixXd vandermonde(len, n + 1);
   for (int i = 0; i < len; ++i) {
     for (int p = 0; p <= n; ++p) vandermonde(i, p) = std::pow(double(i - m), p);
   }
   const Eigen::MatrixXd coefficients_from_samples =
-      vandermonde.completeOrthogonalDecomposition().pseudoInverse();
+      vandermonde.householderQr().solve(Eigen::MatrixXd::Identity(len, len));
   for (int s = 0; s < len; ++s) {
     const double x = s - m;
     Eigen::Matrix<double, 3, Eigen::Dynamic> eval(3, n + 1);
