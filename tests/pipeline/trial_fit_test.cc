@@ -41,7 +41,7 @@ TEST(TrialFitTest, DoveSlowTruthMarkers) {
   ASSERT_EQ(fit.legs.size(), 2u);
   // truth.json's link lengths (the scene's, exact). The truth markers are the exact plane
   // positions at the file's 4 decimals (0.1 µm), so the fit should recover them to its own
-  // convergence: held to 0.05 %, as the import tests; printed for the record.
+  // convergence: held to 0.05 %, as the import tests (measured worst +0.0005 %, femur).
   const double truth[3] = {0.0438, 0.0617, 0.0329};
   for (const LegFitResult& leg : fit.legs) {
     std::printf("%s: %.4f %.4f %.4f mm (truth 43.8 61.7 32.9)\n", leg.leg.c_str(),
