@@ -153,3 +153,4 @@ endforeach()
 gaitkit_add_test(video_test
   SOURCES video/video_io_test.cc
   DEPS gaitkit::video)
+add_subdirectory(stress)

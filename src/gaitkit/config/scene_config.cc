@@ -110,7 +110,7 @@ void ParseGaitSection(const YamlReader& node, LoadedScene* out) {
   }
   if (auto p = node.Optional("posture")) {
     p->CheckKeys({"hip_height_mm", "tarsus_touchdown_deg", "tarsus_liftoff_deg", "swing_tuck_deg",
-                  "clearance_mm", "hip_bob_mm", "hip_surge_mm"});
+                  "clearance_mm", "hip_bob_mm", "hip_surge_mm", "swing_profile"});
     PostureSpec& ps = m.posture;
     auto mm = [&](const char* key, double* value) {
       if (p->Has(key)) *value = (*p)[key].NonNegativeNumber("a length in mm, >= 0") * kMmToM;
@@ -125,6 +125,19 @@ void ParseGaitSection(const YamlReader& node, LoadedScene* out) {
     deg("tarsus_touchdown_deg", &ps.tarsus_touchdown_rad);
     deg("tarsus_liftoff_deg", &ps.tarsus_liftoff_rad);
     deg("swing_tuck_deg", &ps.swing_tuck_rad);
+    if (p->Has("swing_profile")) {
+      const std::string profile = (*p)["swing_profile"].String();
+      if (profile == "sin2") {
+        ps.swing_profile = SwingProfile::kSin2;
+      } else if (profile == "sin1.5") {
+        ps.swing_profile = SwingProfile::kSin15;
+      } else if (profile == "linear_descent") {
+        ps.swing_profile = SwingProfile::kLinearDescent;
+      } else {
+        (*p)["swing_profile"].Fail("expected sin2, sin1.5 or linear_descent, got '" + profile +
+                                   "'");
+      }
+    }
   }
 }
 
@@ -155,7 +168,7 @@ void ParseCameraSection(const YamlReader& node, SceneCamera* camera) {
 
 void ParseImagingSection(const YamlReader& node, SceneImaging* im) {
   node.CheckKeys({"seed", "noise_sd", "exposure_ms", "blur_subframes", "supersample",
-                  "lighting_amplitude", "lighting_period_s", "wall_distance_mm"});
+                  "lighting_amplitude", "lighting_period_s", "wall_distance_mm", "crf"});
   if (node.Has("seed")) im->seed = static_cast<std::uint64_t>(node["seed"].Integer("a seed >= 0"));
   if (node.Has("noise_sd")) im->noise_sd = node["noise_sd"].NonNegativeNumber("grey levels");
   if (node.Has("exposure_ms")) im->exposure_s = node["exposure_ms"].NonNegativeNumber("ms") * 1e-3;
@@ -172,6 +185,32 @@ void ParseImagingSection(const YamlReader& node, SceneImaging* im) {
   }
   if (node.Has("wall_distance_mm")) {
     im->wall_distance_m = node["wall_distance_mm"].PositiveNumber("mm, > 0") * kMmToM;
+  }
+  if (node.Has("crf")) {
+    im->crf = node["crf"].Integer("x264's constant quality, 1 to 51");
+    if (im->crf < 1 || im->crf > 51) node["crf"].Fail("expected x264's CRF, 1 to 51");
+  }
+}
+
+// occluder: {x_mm, width_mm, bottom_mm, top_mm, z_mm, speed_mm_s, bgr}: an upright board in
+// front of the subject (SceneOccluder).
+void ParseOccluderSection(const YamlReader& node, SceneOccluder* o) {
+  node.CheckKeys({"x_mm", "width_mm", "bottom_mm", "top_mm", "z_mm", "speed_mm_s", "bgr"});
+  o->x_m = node["x_mm"].Number("the occluder's centre X in the plane at t = 0, mm") * kMmToM;
+  o->width_m = node["width_mm"].PositiveNumber("a width in mm, > 0") * kMmToM;
+  o->bottom_m = node.Has("bottom_mm") ? node["bottom_mm"].Number("a height in mm") * kMmToM : 0.0;
+  o->top_m = node["top_mm"].Number("a height in mm") * kMmToM;
+  if (o->top_m <= o->bottom_m) node["top_mm"].Fail("expected top_mm above bottom_mm");
+  if (node.Has("z_mm")) {
+    o->z_m = node["z_mm"].PositiveNumber("a distance toward the camera in mm, > 0") * kMmToM;
+  }
+  if (node.Has("speed_mm_s")) o->speed_m_s = node["speed_mm_s"].Number("mm/s along X") * kMmToM;
+  if (node.Has("bgr")) {
+    const std::vector<double> c = node["bgr"].Numbers(3, "[b, g, r], 0-255");
+    for (int i = 0; i < 3; ++i) {
+      if (c[i] < 0 || c[i] > 255) node["bgr"].Fail("expected colour values in 0-255");
+      o->bgr[i] = static_cast<unsigned char>(c[i]);
+    }
   }
 }
 
@@ -221,7 +260,7 @@ Eigen::Isometry3d CameraFromPlaneLookingAt(const Eigen::Vector3d& centre_in_plan
 LoadedScene LoadScene(const std::filesystem::path& path) {
   const YamlReader root = YamlReader::LoadFile(path);
   if (!root.IsMap()) root.Fail("expected a scene (a map with name, subject, gait, camera, ...)");
-  root.CheckKeys({"name", "subject", "gait", "camera", "imaging", "calibration"});
+  root.CheckKeys({"name", "subject", "gait", "camera", "imaging", "calibration", "occluder"});
   LoadedScene out;
   out.file = path;
   out.scene.name = root["name"].String();
@@ -230,6 +269,7 @@ LoadedScene LoadScene(const std::filesystem::path& path) {
   ParseCameraSection(root["camera"], &out.scene.camera);
   if (auto imaging = root.Optional("imaging")) ParseImagingSection(*imaging, &out.scene.imaging);
   ParseCalibrationSection(root["calibration"], &out.scene.calibration);
+  if (auto o = root.Optional("occluder")) ParseOccluderSection(*o, &out.scene.occluder);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -13,6 +14,7 @@
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/progress.h"
 #include "gaitkit/util/units.h"
+#include "gaitkit/video/piped_video_writer.h"
 
 namespace gaitkit {
 namespace {
@@ -202,10 +204,21 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
 
   // The video goes to a temporary name and is moved into place once complete.
   const fs::path video_tmp = dir / "video.tmp-gaitkit.mp4";
-  cv::VideoWriter writer(video_tmp.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
-                         scene.camera.fps,
-                         cv::Size(scene.camera.model.width_px, scene.camera.model.height_px));
-  Check(writer.isOpened(), video.string() + ": cannot open an H.264 (avc1) writer");
+  // A scene that states its H.264 quality (imaging.crf) is encoded by x264 at that CRF (the
+  // stress scenes span 18-30); otherwise OpenCV's avc1 writer, as every earlier scene was.
+  const cv::Size frame_size(scene.camera.model.width_px, scene.camera.model.height_px);
+  std::optional<cv::VideoWriter> writer;
+  std::optional<PipedVideoWriter> piped;
+  if (scene.imaging.crf > 0) {
+    VideoEncoderOptions encoder;
+    encoder.preset = "medium";
+    encoder.crf = scene.imaging.crf;
+    piped.emplace(video_tmp, frame_size, scene.camera.fps, encoder);
+  } else {
+    writer.emplace(video_tmp.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
+                   scene.camera.fps, frame_size);
+    Check(writer->isOpened(), video.string() + ": cannot open an H.264 (avc1) writer");
+  }
   std::vector<MarkerRow> marker_rows;
   std::vector<JointRow> joint_rows;
   int visible = 0;
@@ -213,7 +226,12 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
   Progress progress("synth " + scene.name, frames);
   for (int f = 0; f < frames; ++f) {
     FrameTruth truth;
-    writer.write(renderer.RenderFrame(f, &truth));
+    const cv::Mat image = renderer.RenderFrame(f, &truth);
+    if (piped) {
+      piped->Write(image);
+    } else {
+      writer->write(image);
+    }
     for (const MarkerTruth& m : truth.markers) {
       const MarkerSpec& spec = scene.subject.markers[m.marker];
       const bool seen = m.in_image && m.visible_fraction >= kVisibleFraction;
@@ -236,7 +254,11 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
     }
     progress.Update(f + 1);
   }
-  writer.release();
+  if (piped) {
+    piped->Close();
+  } else {
+    writer->release();
+  }
   fs::rename(video_tmp, video, ec);
   Check(!ec, video.string() + ": cannot move the finished video into place: " + ec.message());
 

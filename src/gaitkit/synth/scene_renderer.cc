@@ -4,6 +4,7 @@
 #include <numbers>
 #include <random>
 
+#include "gaitkit/synth/occluder.h"
 #include "gaitkit/synth/rasterizer.h"
 #include "gaitkit/synth/subject_shapes.h"
 #include "gaitkit/util/error.h"
@@ -12,6 +13,14 @@ namespace gaitkit {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// The subject, then the occluder in front of it (painter's order).
+std::vector<Shape> SceneShapes(const SceneGeometry& geometry, const SceneOccluder& occluder,
+                               double t) {
+  std::vector<Shape> shapes = SubjectShapes(geometry, t);
+  for (Shape& s : OccluderShapes(occluder, t)) shapes.push_back(std::move(s));
+  return shapes;
+}
 
 // Distinct noise streams per frame and per image kind, all from the scene's seed.
 std::uint64_t Mix(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
@@ -61,7 +70,7 @@ cv::Mat SceneRenderer::RenderFrame(int frame, FrameTruth* truth) const {
   std::vector<std::vector<ProjectedShape>> samples;
   for (int k = 0; k < im.blur_subframes; ++k) {
     const double tk = t + im.exposure_s * ((k + 0.5) / im.blur_subframes - 0.5);
-    samples.push_back(raster.Project(SubjectShapes(geometry_, tk)));
+    samples.push_back(raster.Project(SceneShapes(geometry_, scene_.occluder, tk)));
   }
   cv::Mat image = Backdrop().clone();
   raster.Composite(samples, &image);
@@ -72,7 +81,7 @@ cv::Mat SceneRenderer::RenderFrame(int frame, FrameTruth* truth) const {
     for (int leg = 0; leg < SyntheticGait::kNumLegs; ++leg)
       truth->legs[leg] = geometry_.Leg(leg, t);
     truth->markers = geometry_.Markers(t);
-    const auto visible = raster.VisibleFractions(raster.Project(SubjectShapes(geometry_, t)),
+    const auto visible = raster.VisibleFractions(raster.Project(SceneShapes(geometry_, scene_.occluder, t)),
                                                  static_cast<int>(truth->markers.size()));
     for (std::size_t m = 0; m < truth->markers.size(); ++m) {
       truth->markers[m].visible_fraction = visible[m];

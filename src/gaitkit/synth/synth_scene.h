@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,21 @@ struct SceneImaging {
   double lighting_amplitude = 0.06;  // slow change of the overall brightness
   double lighting_period_s = 2.5;
   double wall_distance_m = 0.35;  // the back wall behind the walking plane
+  // H.264 constant quality (x264's CRF, 0-51, lower is better) of video.mp4; 0: OpenCV's avc1
+  // writer at its own default quality (what every scene without the key was rendered with).
+  int crf = 0;
+};
+
+// Something standing between the camera and the walking subject, such as a feeder or a post:
+// an upright rectangle in a plane parallel to the walking plane, in front of both legs, that
+// hides whatever passes behind it. It may slide along X (a swinging feeder, a keeper's arm).
+struct SceneOccluder {
+  double width_m = 0;  // 0: no occluder
+  double x_m = 0;      // centre at t = 0, plane frame
+  double bottom_m = 0, top_m = 0.1;
+  double z_m = 0.05;   // toward the camera from the walking plane; in front of the near leg
+  double speed_m_s = 0;
+  cv::Vec3b bgr = cv::Vec3b(70, 96, 120);  // unsaturated brown wood: no marker colour
 };
 
 struct SceneCalibration {
@@ -85,6 +101,7 @@ struct SynthScene {
   SceneCamera camera;
   SceneImaging imaging;
   SceneCalibration calibration;
+  SceneOccluder occluder;
 
   int NumFrames() const;
   double FrameTime(int frame) const { return frame / camera.fps; }

@@ -17,6 +17,19 @@ constexpr double kPi = std::numbers::pi;
 double MinimumJerk(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
 double SinSquared(double s) { return std::pow(std::sin(kPi * s), 2); }
 
+// The swing foot's height over the swing (s in [0, 1]) as a share of the clearance.
+double SwingHeight(SwingProfile profile, double s) {
+  switch (profile) {
+    case SwingProfile::kSin15:
+      return std::pow(std::sin(kPi * s), 1.5);
+    case SwingProfile::kLinearDescent:
+      return s <= 0.5 ? SinSquared(s) : (1 - s) / 0.5;
+    case SwingProfile::kSin2:
+      break;
+  }
+  return SinSquared(s);
+}
+
 }  // namespace
 
 SyntheticGait::SyntheticGait(const DhChain& chain, const GaitParameters& gait,
@@ -92,7 +105,7 @@ Eigen::Vector2d SyntheticGait::FootAt(int leg, double t) const {
   if (phase_t < stance) return {x_touchdown, 0.0};
   const double s = (phase_t - stance) / (period - stance);
   return {x_touchdown + gait_.stride_length_m * MinimumJerk(s),
-          posture_.clearance_m * SinSquared(s)};
+          posture_.clearance_m * SwingHeight(posture_.swing_profile, s)};
 }
 
 double SyntheticGait::TarsusAngleAt(int leg, double t) const {

@@ -17,6 +17,11 @@
 
 namespace gaitkit {
 
+// How the swing foot's height rises and falls (issue 12: one event rule for the ways a foot
+// meets the ground): gaitkit's own sin² arc, a blunter sin^1.5 arc (steeper at touchdown and
+// lift-off), or sin² up to mid-swing and then a straight descent onto the ground.
+enum class SwingProfile { kSin2, kSin15, kLinearDescent };
+
 struct PostureSpec {
   // Hip height above the floor; 0 picks 0.72 × the leg's total length (a crouched bird).
   double hip_height_m = 0;
@@ -28,6 +33,7 @@ struct PostureSpec {
   double swing_tuck_rad = 0.45;
   // Peak foot height in swing.
   double clearance_m = 0.015;
+  SwingProfile swing_profile = SwingProfile::kSin2;
   // Hip oscillation amplitudes at the step frequency (twice per stride).
   double hip_bob_m = 0.003;
   double hip_surge_m = 0.002;

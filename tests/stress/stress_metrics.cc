@@ -1,0 +1,287 @@
+#include "stress/stress_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace gaitkit::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A CSV with a header row, read by column name.
+struct Csv {
+  std::map<std::string, int> column;
+  std::vector<std::vector<std::string>> rows;
+  const std::string& At(const std::vector<std::string>& row, const std::string& name) const {
+    const auto it = column.find(name);
+    if (it == column.end()) throw std::runtime_error("no column " + name);
+    return row.at(it->second);
+  }
+  double Number(const std::vector<std::string>& row, const std::string& name) const {
+    return std::stod(At(row, name));
+  }
+};
+
+Csv ReadCsv(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) throw std::runtime_error(p.string() + ": cannot open");
+  Csv csv;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (header) {
+      for (std::size_t i = 0; i < cells.size(); ++i) csv.column[cells[i]] = static_cast<int>(i);
+      header = false;
+    } else {
+      csv.rows.push_back(std::move(cells));
+    }
+  }
+  return csv;
+}
+
+nlohmann::json ReadJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// A marker wholly in view: the truth's visible share (its `confidence` column) is 1 within
+// the rasteriser's anti-aliasing, and the marker is in the image.
+constexpr double kWhollyVisible = 0.999;
+
+// Known misses of today's tracker and gait stage on this suite's scenes (scene, metric) and
+// the looser bound guarded instead. Filled from the suite's first run; each is a target still
+// to reach (issue 12), printed as a KNOWN SHORTFALL on every run.
+struct Shortfall {
+  const char* scene;
+  const char* metric;
+  double bound;
+};
+constexpr Shortfall kShortfalls[] = {
+    {"", "", 0},
+};
+
+const Shortfall* FindShortfall(const std::string& scene, const std::string& metric) {
+  for (const Shortfall& s : kShortfalls) {
+    if (scene == s.scene && metric == s.metric) return &s;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_dir,
+                               const std::string& near_leg) {
+  StressMetrics m;
+  const nlohmann::json truth = ReadJson(synth_dir / "truth.json");
+  const int width = truth["camera"]["image_width"], height = truth["camera"]["image_height"];
+  const Csv truth_markers = ReadCsv(synth_dir / "truth_markers.csv");
+  const Csv markers = ReadCsv(run_dir / "markers.csv");
+  struct TruthPoint {
+    double u, v, share;
+    std::string leg;
+    bool in_image;
+  };
+  std::map<std::pair<int, std::string>, TruthPoint> truth_at;
+  for (const auto& r : truth_markers.rows) {
+    const double u = truth_markers.Number(r, "u_px"), v = truth_markers.Number(r, "v_px");
+    truth_at[{std::stoi(truth_markers.At(r, "frame")), truth_markers.At(r, "marker")}] = {
+        u, v, truth_markers.Number(r, "confidence"), truth_markers.At(r, "leg"),
+        u >= 0 && v >= 0 && u <= width - 1 && v <= height - 1};
+  }
+  // Per leg and frame: is every marker of the leg wholly visible?
+  std::map<std::pair<std::string, int>, bool> leg_wholly;
+  for (const auto& [key, t] : truth_at) {
+    auto [it, fresh] = leg_wholly.try_emplace({t.leg, key.first}, true);
+    it->second = it->second && t.in_image && t.share >= kWhollyVisible;
+  }
+  int near_found = 0, wholly_confident = 0;
+  for (const auto& r : markers.rows) {
+    const auto it = truth_at.find({std::stoi(markers.At(r, "frame")), markers.At(r, "marker")});
+    if (it == truth_at.end()) continue;
+    const TruthPoint& t = it->second;
+    const bool visible = markers.At(r, "visible") == "1";
+    const double confidence = visible ? markers.Number(r, "confidence") : 0.0;
+    if (t.in_image && t.share >= kWhollyVisible) {
+      ++m.wholly_visible;
+      wholly_confident += confidence >= 0.5;
+      if (t.leg == near_leg) {
+        ++m.near_wholly_visible;
+        near_found += confidence >= 0.5;
+      }
+    }
+    if (!visible || !t.in_image) continue;
+    const double error = std::hypot(markers.Number(r, "u_px") - t.u, markers.Number(r, "v_px") - t.v);
+    m.points.emplace_back(confidence, error);
+    if (confidence >= 0.5) {
+      ++m.confident_points;
+      m.confident_wrong += error > 3.0;
+      m.confident_max_error_px = std::max(m.confident_max_error_px, error);
+    }
+  }
+  m.near_found_share = m.near_wholly_visible ? double(near_found) / m.near_wholly_visible : 1.0;
+  m.wholly_confident_share = m.wholly_visible ? double(wholly_confident) / m.wholly_visible : 1.0;
+
+  const nlohmann::json s = ReadJson(run_dir / "summary.json");
+  const nlohmann::json& tg = truth["summary"]["gait"];
+  const nlohmann::json& g = s["gait"];
+  m.warnings = static_cast<int>(s["quality"]["warnings"].size());
+  m.gait_measured = g["stride_length_mm"].is_number();
+  if (m.gait_measured) {
+    m.stride_error = double(g["stride_length_mm"]) / double(tg["stride_length_mm"]) - 1;
+    m.frequency_error = double(g["stride_frequency_hz"]) / double(tg["stride_frequency_hz"]) - 1;
+    m.velocity_error = double(g["velocity_mm_s"]) / double(tg["velocity_mm_s"]) - 1;
+    m.duty_error = double(g["duty_factor"]) - double(tg["duty_factor"]);
+    m.strides = g["strides"];
+  }
+
+  // Knee and ankle over observed frames; bridged share of each leg's wholly visible frames.
+  const Csv joints = ReadCsv(run_dir / "joints.csv");
+  const Csv truth_joints = ReadCsv(synth_dir / "truth_joints.csv");
+  std::map<std::pair<std::string, int>, const std::vector<std::string>*> truth_joint_at;
+  for (const auto& r : truth_joints.rows)
+    truth_joint_at[{truth_joints.At(r, "leg"), std::stoi(truth_joints.At(r, "frame"))}] = &r;
+  std::map<std::string, std::pair<double, int>> sq;          // per leg: sum of squares, count
+  std::map<std::string, std::pair<int, int>> bridged_visible;  // per leg: bridged, wholly visible
+  for (const auto& r : joints.rows) {
+    const std::string leg = joints.At(r, "leg");
+    const int frame = std::stoi(joints.At(r, "frame"));
+    const bool bridged = joints.At(r, "bridged") == "1";
+    const auto wholly = leg_wholly.find({leg, frame});
+    if (wholly != leg_wholly.end() && wholly->second) {
+      auto& [b, n] = bridged_visible[leg];
+      b += bridged, ++n;
+    }
+    if (bridged) continue;
+    const auto t = truth_joint_at.find({leg, frame});
+    if (t == truth_joint_at.end()) continue;
+    for (const char* col : {"knee_deg", "ankle_deg"}) {
+      const double d = joints.Number(r, col) - truth_joints.Number(*t->second, col);
+      sq[leg].first += d * d, ++sq[leg].second;
+    }
+  }
+  for (const auto& [leg, acc] : sq) {
+    if (acc.second > 0) m.angle_rms_deg = std::max(m.angle_rms_deg, std::sqrt(acc.first / acc.second));
+  }
+  for (const auto& [leg, bn] : bridged_visible) {
+    // A leg wholly in view for under 10 frames says nothing about bridging.
+    if (bn.second >= 10)
+      m.bridged_visible_share = std::max(m.bridged_visible_share, double(bn.first) / bn.second);
+  }
+
+  // No stride more than 5 % off without a warning.
+  const Csv strides = ReadCsv(run_dir / "strides.csv");
+  for (const auto& r : strides.rows) {
+    if (strides.At(r, "status") != "ok") continue;
+    const double length = strides.Number(r, "stride_length_mm");
+    const bool off = std::abs(length / double(tg["stride_length_mm"]) - 1) > 0.05 ||
+                     std::abs(strides.Number(r, "stride_duration_s") *
+                                  double(tg["stride_frequency_hz"]) - 1) > 0.05;
+    m.silent_bad_strides += off && m.warnings == 0;
+  }
+  return m;
+}
+
+std::vector<TargetCheck> CheckTargets(const std::string& scene, const StressMetrics& m) {
+  std::vector<TargetCheck> checks;
+  // `value` must be <= `limit` (the issue's target) or, for a known shortfall, <= its bound.
+  auto add = [&](const std::string& metric, double value, double limit, const std::string& target) {
+    TargetCheck c{metric, value, target, false, "", false};
+    const Shortfall* s = FindShortfall(scene, metric);
+    c.passed = value <= limit;
+    if (s && !c.passed) {
+      c.shortfall = true;
+      char guard[64];
+      std::snprintf(guard, sizeof guard, "<= %.4g", s->bound);
+      c.guard = guard;
+      c.passed = value <= s->bound;
+    }
+    checks.push_back(c);
+  };
+  add("confident_wrong_points", m.confident_wrong, 0, "0 points with confidence >= 0.5 beyond 3 px");
+  add("near_leg_missed_share", 1 - m.near_found_share, 0.02, "<= 0.02 of wholly visible near-leg markers");
+  checks.push_back({"gait_measured", double(m.gait_measured), "stride means in summary.json", false,
+                    "", m.gait_measured});
+  if (m.gait_measured) {
+    add("stride_length_error", std::abs(m.stride_error), 0.01, "<= 0.01");
+    add("stride_frequency_error", std::abs(m.frequency_error), 0.01, "<= 0.01");
+    add("velocity_error", std::abs(m.velocity_error), 0.01, "<= 0.01");
+    add("duty_factor_error", std::abs(m.duty_error), 0.02, "<= 0.02");
+  }
+  add("knee_ankle_rms_deg", m.angle_rms_deg, 2.0, "<= 2 deg");
+  add("bridged_visible_share", m.bridged_visible_share, 0.05, "<= 0.05 of a wholly visible leg's frames");
+  add("silent_bad_strides", m.silent_bad_strides, 0, "0 strides > 5 % off without a warning");
+  return checks;
+}
+
+void PrintStressRow(const std::string& scene, const StressMetrics& m) {
+  std::printf(
+      "| %s | %d/%d | %.3f | %.1f%% | %+.2f%% | %+.2f%% | %+.2f%% | %+.3f | %d | %.2f | %.1f%% | %d "
+      "| %d |\n",
+      scene.c_str(), m.confident_wrong, m.confident_points, m.confident_max_error_px,
+      100 * m.near_found_share, 100 * m.stride_error, 100 * m.frequency_error,
+      100 * m.velocity_error, m.duty_error, m.strides, m.angle_rms_deg,
+      100 * m.bridged_visible_share, m.silent_bad_strides, m.warnings);
+}
+
+void WriteStressResult(const std::string& scene, const StressMetrics& m, const fs::path& file) {
+  nlohmann::json j;
+  j["scene"] = scene;
+  j["confident_points"] = m.confident_points;
+  j["confident_wrong"] = m.confident_wrong;
+  j["confident_max_error_px"] = m.confident_max_error_px;
+  j["near_wholly_visible"] = m.near_wholly_visible;
+  j["near_found_share"] = m.near_found_share;
+  j["wholly_visible"] = m.wholly_visible;
+  j["wholly_confident_share"] = m.wholly_confident_share;
+  j["stride_error"] = m.stride_error;
+  j["frequency_error"] = m.frequency_error;
+  j["velocity_error"] = m.velocity_error;
+  j["duty_error"] = m.duty_error;
+  j["strides"] = m.strides;
+  j["angle_rms_deg"] = m.angle_rms_deg;
+  j["bridged_visible_share"] = m.bridged_visible_share;
+  j["silent_bad_strides"] = m.silent_bad_strides;
+  j["warnings"] = m.warnings;
+  j["gait_measured"] = m.gait_measured;
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& [c, e] : m.points) points.push_back({c, e});
+  j["points"] = points;
+  std::ofstream(file) << j.dump();
+}
+
+StressMetrics ReadStressResult(const fs::path& file) {
+  const nlohmann::json j = ReadJson(file);
+  StressMetrics m;
+  m.confident_points = j["confident_points"];
+  m.confident_wrong = j["confident_wrong"];
+  m.confident_max_error_px = j["confident_max_error_px"];
+  m.near_wholly_visible = j["near_wholly_visible"];
+  m.near_found_share = j["near_found_share"];
+  m.wholly_visible = j["wholly_visible"];
+  m.wholly_confident_share = j["wholly_confident_share"];
+  m.stride_error = j["stride_error"];
+  m.frequency_error = j["frequency_error"];
+  m.velocity_error = j["velocity_error"];
+  m.duty_error = j["duty_error"];
+  m.strides = j["strides"];
+  m.angle_rms_deg = j["angle_rms_deg"];
+  m.bridged_visible_share = j["bridged_visible_share"];
+  m.silent_bad_strides = j["silent_bad_strides"];
+  m.warnings = j["warnings"];
+  m.gait_measured = j["gait_measured"];
+  for (const auto& p : j["points"]) m.points.emplace_back(p[0], p[1]);
+  return m;
+}
+
+}  // namespace gaitkit::testing
