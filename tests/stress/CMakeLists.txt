@@ -1,5 +1,6 @@
 # The randomised stress suite (issue 12): one ctest per scene in scenes/ (label `stress`),
-# then stress_summary, which needs them all (a ctest fixture) and prints the per-scene table
+# then stress_summary, which runs after them all (DEPENDS: it runs even when one failed, so
+# the table is printed) and prints the per-scene table
 # and the confidence calibration. The scenes are drawn by generate_scenes.py.
 add_library(gaitkit_stress_metrics STATIC stress_metrics.cc)
 target_include_directories(gaitkit_stress_metrics PUBLIC ${PROJECT_SOURCE_DIR}/tests)
@@ -21,15 +22,16 @@ file(GLOB stress_scene_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURC
      ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*)
 list(SORT stress_scene_dirs)
 set(stress_scenes "")
+set(stress_tests "")
 foreach(scene ${stress_scene_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${scene}/scene.yaml)
     list(APPEND stress_scenes ${scene})
+    list(APPEND stress_tests stress_${scene})
     add_test(NAME stress_${scene}
              COMMAND stress_scene_test --scene ${scene} --results ${stress_results})
-    set_tests_properties(stress_${scene} PROPERTIES LABELS stress TIMEOUT 600
-                         FIXTURES_SETUP stress_results)
+    set_tests_properties(stress_${scene} PROPERTIES LABELS stress TIMEOUT 600)
   endif()
 endforeach()
 add_test(NAME stress_summary
          COMMAND stress_summary_test --results ${stress_results} ${stress_scenes})
-set_tests_properties(stress_summary PROPERTIES LABELS stress FIXTURES_REQUIRED stress_results)
+set_tests_properties(stress_summary PROPERTIES LABELS stress DEPENDS "${stress_tests}")

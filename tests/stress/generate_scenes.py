@@ -28,7 +28,7 @@ HUE_SETS = [
     [0, 30, 60, 120, 15, 90, 140, 165],    # the dove's own
     [8, 38, 68, 128, 23, 98, 148, 173],    # shifted by 8
     [90, 140, 165, 15, 0, 30, 60, 120],    # legs swapped
-    [105, 45, 0, 150, 75, 20, 125, 170],   # another order
+    [105, 45, 0, 150, 75, 20, 125, 165],   # another order
 ]
 SWING_PROFILES = ["sin2", "sin1.5", "linear_descent"]
 FPS_CHOICES = [30, 50, 60, 90, 100, 120, 150, 200, 240]

@@ -7,6 +7,8 @@
 // tracker. Run as `stress_scene_test --scene NAME --results DIR`; ctest runs one per scene
 // (label `stress`) and then `stress_summary`, which prints the per-scene table and the
 // confidence calibration over all scenes from the files each scene leaves in DIR.
+// GAITKIT_STRESS_WORK=DIR keeps a scene's video, truth and run in DIR/<scene>; --scenes-dir
+// DIR reads scenes from elsewhere (the confidence calibration's own: generate_scenes.py --seed).
 //
 // Targets asserted on every scene (the issue's):
 //   - no point with confidence >= 0.5 more than 3 px from the truth;
@@ -45,7 +47,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::gaitkit::testing::Gaitkit;
 
-std::string g_scene, g_results;
+std::string g_scene, g_results, g_scenes_dir;
 
 nlohmann::json ReadJson(const fs::path& p) {
   std::ifstream in(p);
@@ -55,9 +57,13 @@ nlohmann::json ReadJson(const fs::path& p) {
 TEST(StressScene, MeetsTheIssueTargets) {
   ASSERT_FALSE(g_scene.empty()) << "pass --scene NAME";
   const fs::path root = GAITKIT_SOURCE_DIR;
-  const fs::path scene_dir = root / "tests/stress/scenes" / g_scene;
-  const fs::path work = gaitkit::testing::TempDir("stress_" + g_scene);
-  fs::remove_all(work);
+  const fs::path scene_dir =
+      (g_scenes_dir.empty() ? root / "tests/stress/scenes" : fs::path(g_scenes_dir)) / g_scene;
+  // GAITKIT_STRESS_WORK=DIR keeps the scene's files in DIR/<scene> to look at.
+  const char* keep = std::getenv("GAITKIT_STRESS_WORK");
+  const fs::path work =
+      keep ? fs::path(keep) / g_scene : gaitkit::testing::TempDir("stress_" + g_scene);
+  if (keep) fs::remove_all(work);
   fs::create_directories(work);
   const fs::path result_file = fs::path(g_results) / (g_scene + ".json");
   if (!g_results.empty()) {
@@ -112,6 +118,7 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--scene") gaitkit::g_scene = argv[i + 1];
     if (a == "--results") gaitkit::g_results = argv[i + 1];
+    if (a == "--scenes-dir") gaitkit::g_scenes_dir = argv[i + 1];
   }
   return RUN_ALL_TESTS();
 }

@@ -59,6 +59,24 @@ double PointAsymmetry(const cv::Mat1f& weight, const Eigen::Vector2d& centre, do
 
 }  // namespace
 
+// The centroid of a disc of radius R cut by an occluder moves away from the cut: by 0.42 R
+// for a half disc, about 0.25 R with 72 % showing, up to about 0.8 R for a sliver. A blob of
+// completeness 0 may be any of these, so its offset is taken as 0.6 R, falling linearly to
+// none for a whole dot, plus 0.3 px for the centring noise of a whole dot after H.264 (the
+// stress scenes' wholly visible dots of 4-14 px: within 1 px on > 99 % of frames). The
+// probability of lying within 2 px is 1 up to an estimated offset of 1 px and falls linearly
+// to 0 at 2.6 px, which puts 0.5 at 1.8 px: a 10 % margin inside 2 px for the estimate's own
+// error. A small dot (4-5 px) keeps >= 0.5 even when cut, since no part of it lies more than
+// 2.5 px from its centre; a 14 px dot needs about 60 % completeness. The colour factor only
+// discounts blobs whose core is barely as saturated as the gate (sat >= 128 counts fully).
+double ConfidenceWithin2Px(double completeness, double expected_area_px, double core_saturation) {
+  const double radius_px =
+      expected_area_px > 0 ? std::sqrt(expected_area_px / std::numbers::pi) : 3.0;
+  const double offset_px = 0.6 * radius_px * (1 - std::clamp(completeness, 0.0, 1.0)) + 0.3;
+  const double within = std::clamp((2.6 - offset_px) / 1.6, 0.0, 1.0);
+  return within * std::clamp(core_saturation / 128.0, 0.0, 1.0);
+}
+
 void ColorBlobOptions::Check() const {
   gaitkit::Check(min_area_px > 0 && max_area_px > min_area_px,
                  "colour detector: expected 0 < min_area_px < max_area_px");
@@ -176,7 +194,7 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
           (blob.minor_ratio - kMinorRatioNone) / (kMinorRatioWhole - kMinorRatioNone), 0.0, 1.0);
     }
     blob.completeness = completeness;
-    blob.confidence = completeness * std::clamp(s_hi / 255.0 * 1.5, 0.0, 1.0);
+    blob.confidence = ConfidenceWithin2Px(completeness, options.expected_area_px, s_hi);
     blobs.push_back(blob);
   }
   std::sort(blobs.begin(), blobs.end(),

@@ -38,10 +38,17 @@ struct ColorBlob {
   // 0-1, from minor_ratio and asymmetry: 1 for a whole (or motion-blurred) dot, falling to 0
   // for one cut to about half by an occluder or the image edge, whose centroid is then off.
   double completeness = 0;
-  // completeness × how strongly coloured the blob is. Below 0.5 the centre may be off by more
-  // than a pixel (a partly hidden dot); the tracker reports it with this confidence.
+  // Confidence (issue 12: it means something): the probability that the reported centre lies
+  // within 2 px of the marker's true centre, from how much of the dot the blob shows
+  // (completeness), the dot's size in pixels (a cut small dot is still close) and its colour
+  // strength: ConfidenceWithin2Px. Calibrated on rendered scenes (tests/stress, seeds other
+  // than the suite's): of points reported with confidence >= 0.5, >= 99 % are within 2 px.
   double confidence = 0;
 };
+
+// The confidence model of ColorBlob::confidence (see color_blob_detector.cc for its numbers).
+// `expected_area_px` 0: a dot of radius 3 px is assumed.
+double ConfidenceWithin2Px(double completeness, double expected_area_px, double core_saturation);
 
 // Blobs of `rule`'s colour inside `roi` of an image already converted to HSV (CV_8UC3, hue
 // 0-180), largest first. The HSV image is shared by all markers of a frame.

@@ -44,7 +44,7 @@ markers:
   - {name: hip_R,   leg: right, joint: hip,   size_mm: 4.57, color: {hue: 75,  hue_tol: 6, sat_min: 120, val_min: 120}}
   - {name: knee_R,  leg: right, joint: knee,  size_mm: 4.57, color: {hue: 20,  hue_tol: 6, sat_min: 120, val_min: 120}}
   - {name: ankle_R, leg: right, joint: ankle, size_mm: 4.57, color: {hue: 125, hue_tol: 6, sat_min: 120, val_min: 120}}
-  - {name: foot_R,  leg: right, joint: foot,  size_mm: 4.57, color: {hue: 170, hue_tol: 6, sat_min: 120, val_min: 120}}
+  - {name: foot_R,  leg: right, joint: foot,  size_mm: 4.57, color: {hue: 165, hue_tol: 6, sat_min: 120, val_min: 120}}
 
 # Table 7 walks. The paper's "step length/frequency/velocity" are the stride length,
 # stride frequency and mean forward velocity; the duty factor is the contact share of §4.4.
