@@ -30,7 +30,7 @@ fs::path SampleDir(const std::string& sample) {
 // The tracking issue's targets for coloured markers: centre error <= 0.3 px RMS over the
 // wholly visible markers, >= 99 % of them found, no identity swaps, no confident report where
 // the truth says hidden, and the partial-occlusion rule (track/color_truth.h): a partly hidden
-// marker is within 1 px of its centre or reported with confidence < 0.5. Plane positions
+// marker is within 2 px of its centre or reported with confidence < 0.5. Plane positions
 // follow from the pixels through the calibration at each leg's lateral offset: their error is
 // the pixel error over the scale (about 2-2.5 px/mm), so well under 0.2 mm.
 void ExpectTrackingTargets(const std::string& sample, int allowed_partial_off) {

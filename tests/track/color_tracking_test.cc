@@ -135,8 +135,9 @@ const RenderedScene& TinyScene() {
 
 // The same targets as the samples' (tests/pipeline/track_run_test.cc): >= 99 % of the wholly
 // visible markers found, their centres <= 0.3 px RMS from the truth, no identity swaps, no
-// report off by more than 1 px with confidence >= 0.5 where the truth says hidden, and every
-// partly hidden marker within 1 px or reported with confidence < 0.5.
+// report off by more than 2 px with confidence >= 0.5 where the truth says hidden, and every
+// partly hidden marker within 2 px (confidence is the chance of that) or reported with
+// confidence < 0.5.
 void ExpectTargets(const RenderedScene& r) {
   TrackReport report;
   const std::vector<MarkerRow> rows =

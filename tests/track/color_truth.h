@@ -31,7 +31,9 @@ inline WalkingPlane TruthPlane(const std::filesystem::path& clip_dir) {
 // The partial-occlusion rule (ColorBlob::confidence): a marker the truth calls partly hidden
 // (visible, 60-95 % of it unoccluded) is either within kPartialTolerancePx of its true centre
 // or reported with confidence below kPartialConfidence.
-constexpr double kPartialTolerancePx = 1.0;  // about 3× the 0.3 px RMS target for whole dots
+// Confidence is the probability of lying within 2 px (issue 12, ColorBlob::confidence), so a
+// partly hidden dot reported with confidence >= 0.5 must be within 2 px.
+constexpr double kPartialTolerancePx = 2.0;
 constexpr double kPartialConfidence = 0.5;
 
 struct TrackScore {

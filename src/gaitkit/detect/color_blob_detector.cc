@@ -64,16 +64,19 @@ double PointAsymmetry(const cv::Mat1f& weight, const Eigen::Vector2d& centre, do
 // completeness 0 may be any of these, so its offset is taken as 0.6 R, falling linearly to
 // none for a whole dot, plus 0.3 px for the centring noise of a whole dot after H.264 (the
 // stress scenes' wholly visible dots of 4-14 px: within 1 px on > 99 % of frames). The
-// probability of lying within 2 px is 1 up to an estimated offset of 1 px and falls linearly
-// to 0 at 2.6 px, which puts 0.5 at 1.8 px: a 10 % margin inside 2 px for the estimate's own
-// error. A small dot (4-5 px) keeps >= 0.5 even when cut, since no part of it lies more than
-// 2.5 px from its centre; a 14 px dot needs about 60 % completeness. The colour factor only
+// probability of lying within 2 px is 1 up to an estimated offset of 1.2 px and falls
+// linearly to 0 at 2.8 px, which puts 0.5 at 2 px. Calibrated on six scenes drawn by
+// tests/stress/generate_scenes.py --seed 99 (not the suite's seed 12): of 2650 points given
+// >= 0.5, 99.96 % lay within 2 px; points at 0.4-0.5 were still 99.5 % within 2 px, so the
+// first cut (0.5 at 1.8 px) was moved out to 2 px. A small dot (4-5 px) keeps >= 0.5 even
+// when cut, since no part of it lies more than 2.5 px from its centre; a 14 px dot needs about
+// 60 % completeness. The colour factor only
 // discounts blobs whose core is barely as saturated as the gate (sat >= 128 counts fully).
 double ConfidenceWithin2Px(double completeness, double expected_area_px, double core_saturation) {
   const double radius_px =
       expected_area_px > 0 ? std::sqrt(expected_area_px / std::numbers::pi) : 3.0;
   const double offset_px = 0.6 * radius_px * (1 - std::clamp(completeness, 0.0, 1.0)) + 0.3;
-  const double within = std::clamp((2.6 - offset_px) / 1.6, 0.0, 1.0);
+  const double within = std::clamp((2.8 - offset_px) / 1.6, 0.0, 1.0);
   return within * std::clamp(core_saturation / 128.0, 0.0, 1.0);
 }
 

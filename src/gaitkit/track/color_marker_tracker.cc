@@ -20,7 +20,8 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
     : markers_(std::move(markers)),
       options_(options),
       states_(markers_.size()),
-      ambiguous_frames_(markers_.size(), 0) {
+      ambiguous_frames_(markers_.size(), 0),
+      shared_blob_frames_(markers_.size(), 0) {
   options_.Check();
   link_px_ = std::move(link_lengths_m);
   for (auto& row : link_px_) {
@@ -37,7 +38,11 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
   const double area = std::numbers::pi * diameter_px * diameter_px / 4;
   blob_options_.expected_area_px = area;
   blob_options_.min_area_px = std::max(4.0, 0.2 * area);
-  blob_options_.max_area_px = 4 * area;
+  // A dot smeared by the exposure covers up to its diameter times the smear more: the smear
+  // is at most one maximal step between frames (the shutter is open at most a frame), so a
+  // fast foot at a low frame rate with a long exposure (issue 12: 30-45 px a frame) is kept.
+  const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
+  blob_options_.max_area_px = 4 * area + diameter_px * max_step_px;
   blob_options_.min_circularity = 0.35;
 }
 
@@ -79,6 +84,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     cv::cvtColor(bgr(clipped), window, cv::COLOR_BGR2HSV);
   };
   std::vector<TrackedMarker> out(markers_.size());
+  std::vector<bool> predicted(markers_.size(), false);  // placed near its own prediction
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     State& st = states_[i];
     // Constant-velocity prediction; its uncertainty grows with the speed (a swinging foot
@@ -168,6 +174,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     }
     if (best) {
       out[i] = {true, best->centre_px, best->confidence};
+      predicted[i] = prediction.has_value();
       st.before_last = st.missed == 0 ? st.last : std::nullopt;
       st.last = best->centre_px;
       st.missed = 0;
@@ -175,7 +182,34 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       ++st.missed;
     }
   }
+  ResolveSharedBlobs(&out, predicted);
   return out;
+}
+
+// Joint assignment (issue 12: no confident wrong point): two markers placed on one blob (their
+// centres within a marker diameter) cannot both be right. A colour fringe of one marker can
+// pass another's gate where two hues blend (H.264 halves the chroma resolution), and a marker
+// hidden for long (the far hip behind the body) is looked for in the whole frame, where such
+// a fringe may be the only candidate. The marker that followed its own motion prediction
+// keeps the blob; with both or neither predicted, the more confident keeps it. The other is
+// reported not visible, and the state it moved to is undone (it counts as missed).
+void ColorMarkerTracker::ResolveSharedBlobs(std::vector<TrackedMarker>* out,
+                                            const std::vector<bool>& predicted) {
+  const double too_close = std::max(2.0, diameter_px_);
+  for (std::size_t i = 0; i < out->size(); ++i) {
+    for (std::size_t j = i + 1; j < out->size(); ++j) {
+      TrackedMarker &a = (*out)[i], &b = (*out)[j];
+      if (!a.visible || !b.visible || (a.pixel - b.pixel).norm() >= too_close) continue;
+      bool drop_a = predicted[i] == predicted[j] ? a.confidence < b.confidence : !predicted[i];
+      const std::size_t k = drop_a ? i : j;
+      (*out)[k].visible = false;
+      (*out)[k].confidence = 0;
+      State& st = states_[k];
+      st.last = st.before_last, st.before_last.reset();
+      st.missed = 1;
+      ++shared_blob_frames_[k];
+    }
+  }
 }
 
 }  // namespace gaitkit

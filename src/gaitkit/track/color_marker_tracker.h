@@ -10,6 +10,10 @@
 // Nor is a guess reported: when a second candidate, a marker's width or more away from the
 // best, agrees with the prediction and the links about as well (within a marker diameter),
 // the frame is ambiguous and the marker not visible (issue 12: no confident wrong point).
+// Two markers placed on one blob are resolved jointly: the one that followed its own motion
+// keeps it (ResolveSharedBlobs). A blob's size gate allows for the smear of one frame's
+// maximal step. Confidence (TrackedMarker::confidence) is ColorBlob::confidence: the
+// probability that the reported centre is within 2 px of the marker's true centre.
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -25,7 +29,7 @@ namespace gaitkit {
 struct TrackedMarker {
   bool visible = false;
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
-  double confidence = 0;
+  double confidence = 0;  // P(within 2 px of the true centre); see ColorBlob::confidence
 };
 
 struct ColorTrackerOptions {
@@ -54,6 +58,9 @@ class ColorMarkerTracker {
 
   // Per marker: frames left not visible because two candidates fitted about equally well.
   const std::vector<int>& AmbiguousFrames() const { return ambiguous_frames_; }
+  // Per marker: frames it was left not visible because another marker claimed the same blob
+  // (ResolveSharedBlobs).
+  const std::vector<int>& SharedBlobFrames() const { return shared_blob_frames_; }
 
  private:
   struct State {
@@ -67,9 +74,11 @@ class ColorMarkerTracker {
   ColorBlobOptions blob_options_;
   std::vector<State> states_;
   std::vector<int> ambiguous_frames_;
+  std::vector<int> shared_blob_frames_;
   double diameter_px_ = 0;
   cv::Mat hsv_;
 
+  void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
   bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
                  const ColorBlob& best, double best_score) const;
 };
