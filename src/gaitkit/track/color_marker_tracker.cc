@@ -49,6 +49,8 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
 namespace {
 // A marker lost with nothing to search near is looked for in the whole frame this often.
 constexpr int kLostSearchEveryFrames = 2;
+// The confidence of a marker found without a frame before it (see Track).
+constexpr double kUnconfirmedConfidence = 0.49;
 }  // namespace
 
 // Another candidate that passed every gate, lies a marker diameter or more from the best (so
@@ -173,7 +175,15 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       best = nullptr;
     }
     if (best) {
-      out[i] = {true, best->centre_px, best->confidence};
+      st.found_streak = st.missed == 0 ? st.found_streak + 1 : 1;
+      // A marker found again after a gap (or for the first time) has no motion to agree with
+      // yet: its blob may be a fringe of another colour (the seed-99 calibration scenes' only
+      // confident points beyond 3 px were such, a far hip hidden behind the body picked up in
+      // the whole frame). Below 0.5 until a second frame follows it.
+      const double confidence =
+          st.found_streak < 2 ? std::min(best->confidence, kUnconfirmedConfidence)
+                              : best->confidence;
+      out[i] = {true, best->centre_px, confidence};
       predicted[i] = prediction.has_value();
       st.before_last = st.missed == 0 ? st.last : std::nullopt;
       st.last = best->centre_px;
@@ -207,6 +217,7 @@ void ColorMarkerTracker::ResolveSharedBlobs(std::vector<TrackedMarker>* out,
       State& st = states_[k];
       st.last = st.before_last, st.before_last.reset();
       st.missed = 1;
+      st.found_streak = 0;
       ++shared_blob_frames_[k];
     }
   }

@@ -66,6 +66,7 @@ class ColorMarkerTracker {
   struct State {
     std::optional<Eigen::Vector2d> last, before_last;  // previous two positions
     int missed = 0;
+    int found_streak = 0;  // frames found in a row, this one included
   };
 
   std::vector<MarkerSpec> markers_;
