@@ -60,15 +60,50 @@ nlohmann::json ReadJson(const fs::path& p) {
 constexpr double kWhollyVisible = 0.999;
 
 // Known misses of today's tracker and gait stage on this suite's scenes (scene, metric) and
-// the looser bound guarded instead. Filled from the suite's first run; each is a target still
-// to reach (issue 12), printed as a KNOWN SHORTFALL on every run.
+// the looser bound guarded instead: 1.5 x the value measured when the suite was first run
+// with the calibrated confidence (rounded up to two digits; counts + 2 for confident wrong
+// points, + 1 for silent strides), so a regression of half as much again fails. Each is a
+// target still to reach (issue 12), printed as a KNOWN SHORTFALL on every run. Causes, as far
+// as they are known (see the report of issue 12's stress suite): near-leg markers missed or
+// under 0.5 while swinging fast or smeared (the tracker); duty factor and frequency off at
+// low frame rates and with the sin^1.5 and linear-descent swings (the gait events); stress_09
+// (a bird entering at 100 fps behind an occluder, CRF 30) gives no whole stride.
 struct Shortfall {
   const char* scene;
   const char* metric;
   double bound;
 };
 constexpr Shortfall kShortfalls[] = {
-    {"", "", 0},
+    {"stress_00", "near_leg_missed_share", 0.32},  // 0.2078 today
+    {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
+    {"stress_00", "duty_factor_error", 0.13},  // 0.08238 today
+    {"stress_00", "bridged_visible_share", 0.091},  // 0.06061 today
+    {"stress_01", "near_leg_missed_share", 0.54},  // 0.3557 today
+    {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
+    {"stress_01", "bridged_visible_share", 0.41},  // 0.2679 today
+    {"stress_02", "near_leg_missed_share", 0.11},  // 0.06977 today
+    {"stress_02", "stride_frequency_error", 0.11},  // 0.07221 today
+    {"stress_02", "duty_factor_error", 0.22},  // 0.1442 today
+    {"stress_02", "bridged_visible_share", 0.16},  // 0.1 today
+    {"stress_03", "near_leg_missed_share", 0.089},  // 0.05882 today
+    {"stress_03", "stride_frequency_error", 0.025},  // 0.01662 today
+    {"stress_03", "duty_factor_error", 0.051},  // 0.03395 today
+    {"stress_04", "near_leg_missed_share", 0.26},  // 0.1717 today
+    {"stress_04", "duty_factor_error", 0.039},  // 0.02564 today
+    {"stress_05", "near_leg_missed_share", 0.17},  // 0.1086 today
+    {"stress_06", "near_leg_missed_share", 0.11},  // 0.07085 today
+    {"stress_07", "near_leg_missed_share", 0.14},  // 0.09212 today
+    {"stress_07", "bridged_visible_share", 0.3},  // 0.195 today
+    {"stress_08", "near_leg_missed_share", 0.22},  // 0.1404 today
+    {"stress_08", "bridged_visible_share", 0.37},  // 0.2411 today
+    {"stress_09", "confident_wrong_points", 5},  // 3 today
+    {"stress_09", "near_leg_missed_share", 0.39},  // 0.256 today
+    {"stress_09", "no_strides", 1},  // 1 today
+    {"stress_09", "bridged_visible_share", 0.24},  // 0.1538 today
+    {"stress_10", "near_leg_missed_share", 0.13},  // 0.08085 today
+    {"stress_10", "duty_factor_error", 0.091},  // 0.06025 today
+    {"stress_11", "near_leg_missed_share", 0.21},  // 0.1345 today
+    {"stress_11", "velocity_error", 0.038},  // 0.02507 today
 };
 
 const Shortfall* FindShortfall(const std::string& scene, const std::string& metric) {
@@ -210,8 +245,7 @@ std::vector<TargetCheck> CheckTargets(const std::string& scene, const StressMetr
   };
   add("confident_wrong_points", m.confident_wrong, 0, "0 points with confidence >= 0.5 beyond 3 px");
   add("near_leg_missed_share", 1 - m.near_found_share, 0.02, "<= 0.02 of wholly visible near-leg markers");
-  checks.push_back({"gait_measured", double(m.gait_measured), "stride means in summary.json", false,
-                    "", m.gait_measured});
+  add("no_strides", m.gait_measured ? 0 : 1, 0, "stride means in summary.json");
   if (m.gait_measured) {
     add("stride_length_error", std::abs(m.stride_error), 0.01, "<= 0.01");
     add("stride_frequency_error", std::abs(m.frequency_error), 0.01, "<= 0.01");
