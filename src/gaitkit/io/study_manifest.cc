@@ -7,6 +7,7 @@
 
 #include "gaitkit/io/csv_cells.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/number_format.h"
 
 namespace gaitkit {
 namespace fs = std::filesystem;
@@ -51,11 +52,7 @@ std::vector<std::string> StudyTrial::RunArguments() const {
     args.insert(args.end(), {"--plane", job.PlaneFile().string()});
   }
   if (!mapping.empty()) args.insert(args.end(), {"--mapping", mapping.string()});
-  if (fps) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.10g", *fps);
-    args.insert(args.end(), {"--fps", text});
-  }
+  if (fps) args.insert(args.end(), {"--fps", FormatSignificant(*fps, 10)});
   // The manifest's default is overground ("none"); auto detects the belt, a number states it.
   args.insert(args.end(), {"--treadmill", treadmill});
   return args;

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "gaitkit/util/csv_writer.h"
+#include "gaitkit/util/number_format.h"
 #include "gaitkit/util/stats.h"
 
 namespace gaitkit {
@@ -15,21 +17,9 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 namespace {
 
-std::string CsvCell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string Num(double v) {
-  if (!std::isfinite(v)) return "";
-  char text[40];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
+// A study number: 10 significant digits, an empty cell when not finite (not measured).
+CsvWriter& Num(CsvWriter& w, double v) {
+  return std::isfinite(v) ? w.Text(FormatSignificant(v, 10)) : w.Empty();
 }
 
 bool ReadJson(const fs::path& path, json* out, std::string* error) {
@@ -143,23 +133,21 @@ double StudyValue(const json& summary, const StudyColumn& column) {
 std::string StudyTrialsCsv(const StudyManifest& manifest,
                            const std::vector<StudyTrialResult>& results) {
   const std::vector<StudyColumn> columns = StudyNumericColumns(results);
-  std::ostringstream out;
-  out << "trial,line,status,flagged";
-  for (const std::string& f : manifest.free_columns) out << "," << CsvCell(f);
-  out << ",subject,source,treadmill";
-  for (const StudyColumn& c : columns) out << "," << c.name;
-  out << ",flags,error\n";
+  CsvWriter w;
+  w.Text("trial").Text("line").Text("status").Text("flagged");
+  for (const std::string& f : manifest.free_columns) w.Quoted(f);
+  w.Text("subject").Text("source").Text("treadmill");
+  for (const StudyColumn& c : columns) w.Text(c.name);
+  w.Text("flags").Text("error").EndRow();
   for (const StudyTrialResult& r : results) {
-    out << CsvCell(r.trial.id) << "," << r.trial.line << "," << r.status << ","
-        << (r.Flagged() ? 1 : 0);
-    for (const auto& [name, value] : r.trial.free) out << "," << CsvCell(value);
+    w.Quoted(r.trial.id).Int(r.trial.line).Text(r.status).Int(r.Flagged() ? 1 : 0);
+    for (const auto& [name, value] : r.trial.free) w.Quoted(value);
     const fs::path& source = r.trial.video.empty() ? r.trial.markers : r.trial.video;
-    out << "," << CsvCell(StudySubjectName(r.trial)) << "," << CsvCell(source.string()) << ","
-        << CsvCell(r.trial.treadmill);
-    for (const StudyColumn& c : columns) out << "," << Num(StudyValue(r.summary, c));
-    out << "," << CsvCell(Joined(r.flags)) << "," << CsvCell(r.error) << "\n";
+    w.Quoted(StudySubjectName(r.trial)).Quoted(source.string()).Quoted(r.trial.treadmill);
+    for (const StudyColumn& c : columns) Num(w, StudyValue(r.summary, c));
+    w.Quoted(Joined(r.flags)).Quoted(r.error).EndRow();
   }
-  return out.str();
+  return w.Take();
 }
 
 std::string StudySummaryCsv(const StudyManifest& manifest,
@@ -181,8 +169,7 @@ std::string StudySummaryCsv(const StudyManifest& manifest,
       }
     }
   }
-  std::ostringstream out;
-  out << "group_by,group,quantity,n,mean,sd,ci95_half_width,ci95_low,ci95_high\n";
+  CsvWriter w("group_by,group,quantity,n,mean,sd,ci95_half_width,ci95_low,ci95_high");
   for (const auto& [group_by, groups] : groupings) {
     for (const auto& [group, members] : groups) {
       for (const StudyColumn& c : columns) {
@@ -193,31 +180,29 @@ std::string StudySummaryCsv(const StudyManifest& manifest,
         }
         if (values.empty()) continue;
         const double mean = Mean(values), sd = SampleSD(values), half = Ci95HalfWidth(values);
-        out << CsvCell(group_by) << "," << CsvCell(group) << "," << c.name << "," << values.size()
-            << "," << Num(mean) << "," << Num(sd) << "," << Num(half) << "," << Num(mean - half)
-            << "," << Num(mean + half) << "\n";
+        w.Quoted(group_by).Quoted(group).Text(c.name).Int(static_cast<long long>(values.size()));
+        Num(w, mean), Num(w, sd), Num(w, half), Num(w, mean - half), Num(w, mean + half);
+        w.EndRow();
       }
     }
   }
-  return out.str();
+  return w.Take();
 }
 
 std::string StudyErrorsCsv(const StudyManifest& manifest,
                            const std::vector<StudyTrialResult>& results) {
-  std::ostringstream out;
-  out << "line,column,column_name,trial,message\n";
+  CsvWriter w("line,column,column_name,trial,message");
   for (const StudyRowError& e : manifest.errors) {
-    out << e.line << "," << e.column << "," << CsvCell(e.column_name) << "," << CsvCell(e.trial_id)
-        << "," << CsvCell(e.message) << "\n";
+    w.Int(e.line).Int(e.column).Quoted(e.column_name).Quoted(e.trial_id).Quoted(e.message).EndRow();
   }
   for (const StudyTrialResult& r : results) {
     if (r.status == "ok") continue;
-    out << r.trial.line << ",0,," << CsvCell(r.trial.id) << ","
-        << CsvCell(manifest.file.string() + ":" + std::to_string(r.trial.line) + ": trial '" +
-                   r.trial.id + "' " + r.status + ": " + r.error)
-        << "\n";
+    w.Int(r.trial.line).Int(0).Empty().Quoted(r.trial.id);
+    w.Quoted(manifest.file.string() + ":" + std::to_string(r.trial.line) + ": trial '" +
+             r.trial.id + "' " + r.status + ": " + r.error);
+    w.EndRow();
   }
-  return out.str();
+  return w.Take();
 }
 
 }  // namespace gaitkit
