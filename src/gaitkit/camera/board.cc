@@ -353,7 +353,10 @@ Board ParseBoard(const std::string& spec) {
       (type == "checkerboard" || type == "charuco" || type == "aprilgrid")) {
     return ParseInline(spec);
   }
-  if (std::filesystem::exists(spec)) return LoadBoardFile(spec);
+  // The error_code form: a spec that is no valid path at all (fuzzing found a 260-byte one:
+  // "File name too long") must be the error below, not an uncaught filesystem_error.
+  std::error_code ec;
+  if (std::filesystem::exists(spec, ec)) return LoadBoardFile(spec);
   throw Error("board '" + spec + "': neither a board file nor an inline spec; " + kInlineForms);
 }
 
