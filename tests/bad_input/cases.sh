@@ -145,6 +145,10 @@ case_subject_cost_coefficient_1e300() {  # item 5: printed a metabolic power of 
   sed 's/^  cost_coefficient_j_per_n: .*/  cost_coefficient_j_per_n: 1e300/' "$dove" >"$dir/s.yaml"
   subject_fit 1 "$dir/s.yaml" "s.yaml:" "cost_coefficient_j_per_n"
 }
+case_subject_stride_fall_fraction_2() {  # a plausibility limit outside its range
+  sed 's/^  stride_fall_hip_fraction: .*/  stride_fall_hip_fraction: 2/' "$dove" >"$dir/s.yaml"
+  subject_fit 1 "$dir/s.yaml" "s.yaml:" "stride_fall_hip_fraction" "from 0 to 1"
+}
 case_subject_mass_negative() {
   sed 's/^mass_g: .*/mass_g: -300/' "$dove" >"$dir/s.yaml"
   subject_fit 1 "$dir/s.yaml" "s.yaml:" "mass_g"

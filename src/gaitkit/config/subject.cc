@@ -294,7 +294,9 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
     g->CheckKeys({"height_on_mm", "height_off_mm", "speed_on_mm_s", "speed_off_mm_s", "min_phase_s",
                   "floor_percentile", "refine_events", "refine_min_height_mm", "same_footprint_mm",
                   "speed_fraction_of_walk", "height_fraction_of_excursion",
-                  "floor_still_speed_mm_s", "floor_still_fraction_of_walk", "floor_min_still_s"});
+                  "floor_still_speed_mm_s", "floor_still_fraction_of_walk", "floor_min_still_s",
+                  "stride_outlier_mad", "stride_outlier_min_fraction", "stride_flag_fraction",
+                  "stride_fall_hip_fraction", "stride_stop_speed_fraction"});
     ContactOptions& c = s->contact;
     if (auto v = g->Optional("height_on_mm"))
       c.height_on_m = v->PositiveNumber("a height in mm, > 0") * kMmToM;
@@ -334,6 +336,17 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
     }
     if (auto v = g->Optional("floor_min_still_s"))
       f.min_still_s = v->PositiveNumber("a duration in s, > 0");
+    PlausibilityOptions& p = s->plausibility;
+    if (auto v = g->Optional("stride_outlier_mad"))
+      p.outlier_mad = v->NumberIn(0.5, 100, "a number of robust SDs");
+    if (auto v = g->Optional("stride_outlier_min_fraction"))
+      p.min_outlier_fraction = v->NumberIn(0, 1, "a fraction of the median");
+    if (auto v = g->Optional("stride_flag_fraction"))
+      p.flag_fraction = v->NumberIn(1e-4, 1, "a fraction of the median");
+    if (auto v = g->Optional("stride_fall_hip_fraction"))
+      p.fall_height_fraction = v->NumberIn(0, 1, "a fraction of the median hip height");
+    if (auto v = g->Optional("stride_stop_speed_fraction"))
+      p.stop_speed_fraction = v->NumberIn(0, 1, "a fraction of the walking speed");
     if (c.height_off_m < c.height_on_m)
       (*g)["height_off_mm"].Fail("expected >= height_on_mm (hysteresis)");
     if (c.speed_off_m_s < c.speed_on_m_s)

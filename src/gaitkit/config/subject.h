@@ -16,6 +16,7 @@
 #include "gaitkit/fit/leg_fit.h"
 #include "gaitkit/gait/contact_detection.h"
 #include "gaitkit/gait/floor_line.h"
+#include "gaitkit/gait/stride_plausibility.h"
 #include "gaitkit/gait/gait_parameters.h"
 #include "gaitkit/geometry/dh_chain.h"
 #include "gaitkit/geometry/marker_set.h"
@@ -68,6 +69,7 @@ struct Subject {
   LegFitOptions fit;
   ContactOptions contact;
   FloorLineOptions floor_line;  // gait_events' floor_* keys
+  PlausibilityOptions plausibility;  // gait_events' stride_* keys
   SmoothingSpec smoothing;
 
   double WeightN() const { return mass_kg * gravity_m_s2; }

@@ -38,12 +38,14 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
 
 GaitAnalysis AnalyseTrialGait(const std::vector<MarkerSpec>& markers,
                               const ContactOptions& contact, const FloorLineOptions& floor,
+                              const PlausibilityOptions& plausibility,
                               const std::vector<MarkerRow>& rows, const TrialFit& fit,
                               GaitInput* input, const TreadmillOptions& treadmill,
                               TreadmillEstimate* treadmill_out) {
   GaitOptions options;
   options.contact = contact;
   options.floor = floor;
+  options.plausibility = plausibility;
   GaitInput built = GaitInputFromFit(markers, fit, &rows);
   TreadmillEstimate belt = EstimateTreadmill(built, treadmill);
   built = ToBeltFrame(built, belt);

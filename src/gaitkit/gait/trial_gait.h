@@ -30,6 +30,7 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
 // estimate.
 GaitAnalysis AnalyseTrialGait(const std::vector<MarkerSpec>& markers,
                               const ContactOptions& contact, const FloorLineOptions& floor,
+                              const PlausibilityOptions& plausibility,
                               const std::vector<MarkerRow>& rows, const TrialFit& fit,
                               GaitInput* input = nullptr, const TreadmillOptions& treadmill = {},
                               TreadmillEstimate* treadmill_out = nullptr);

@@ -24,8 +24,8 @@ inline GaitAnalysis AnalyseTrialGait(const Subject& subject, const std::vector<M
                                      const TrialFit& fit, GaitInput* input = nullptr,
                                      const TreadmillOptions& treadmill = {},
                                      TreadmillEstimate* treadmill_out = nullptr) {
-  return AnalyseTrialGait(subject.markers, subject.contact, subject.floor_line, rows, fit, input,
-                          treadmill, treadmill_out);
+  return AnalyseTrialGait(subject.markers, subject.contact, subject.floor_line,
+                          subject.plausibility, rows, fit, input, treadmill, treadmill_out);
 }
 
 }  // namespace gaitkit
