@@ -3,11 +3,11 @@
 // keeps its memory bound.
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
+#include "camera/temp_dir.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/video/frame_cache.h"
 #include "gaitkit/video/frame_reader.h"
@@ -17,12 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir() {
-  std::string pattern = (fs::temp_directory_path() / "gaitkit_video_test_XXXXXX").string();
-  const char* made = mkdtemp(pattern.data());
-  EXPECT_NE(made, nullptr);
-  return made;
-}
+// The shared helper: a unique folder per call, removed at exit.
+fs::path TempDir() { return gaitkit::testing::TempDir("video_test"); }
 
 constexpr int kWidth = 320, kHeight = 240, kFrames = 40;
 
