@@ -8,6 +8,7 @@
 #include "gaitkit/dynamics/metabolic.h"
 #include "gaitkit/dynamics/power.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/util/stats.h"
 #include "gaitkit/util/units.h"
 
 namespace gaitkit {
@@ -62,13 +63,8 @@ TrialEnergy ComputeTrialEnergy(const TrialEnergyModel& model, const std::vector<
         "no whole stride: the mechanical power is the positive work over the whole clip ÷ its "
         "duration");
   } else {
-    double sum = 0, sq = 0;
-    for (double p : out.stride_power_w) sum += p;
-    out.mechanical_power_w = sum / out.stride_power_w.size();
-    for (double p : out.stride_power_w)
-      sq += (p - out.mechanical_power_w) * (p - out.mechanical_power_w);
-    out.mechanical_power_sd_w =
-        out.stride_power_w.size() > 1 ? std::sqrt(sq / (out.stride_power_w.size() - 1)) : kNaN;
+    out.mechanical_power_w = Mean(out.stride_power_w);
+    out.mechanical_power_sd_w = SampleSD(out.stride_power_w);  // NaN for one stride
   }
   out.contact_time_s = contact_time_s;
   if (contact_time_s > 0) {
