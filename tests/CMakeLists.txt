@@ -13,6 +13,7 @@ endfunction()
 gaitkit_add_test(util_test
   SOURCES util/yaml_reader_test.cc util/atomic_file_test.cc util/stats_test.cc util/progress_test.cc
           util/csv_writer_test.cc
+          util/staged_folder_test.cc
   DEPS gaitkit::util)
 gaitkit_add_test(geometry_test
   SOURCES geometry/dh_chain_test.cc geometry/planar_leg_ik_test.cc geometry/workspace_test.cc

@@ -49,12 +49,17 @@ void WriteEnergy(const TrialResults& r, StagedFolder& folder, const std::string&
 void WriteSummary(const TrialResults& r, StagedFolder& folder, const std::string& name) {
   folder.WriteFile(name, r.summary->dump(2) + "\n");
 }
+// On its own thread (it is the slowest file: decoding, drawing, x264), beside the tables and
+// the report's figures; the report waits for it before it reads its stills, and the folder is
+// published only once it is written and read back.
 void WriteOverlay(const TrialResults& r, StagedFolder& folder, const std::string& name) {
-  const std::filesystem::path path = folder.StagingPath(name);
-  const int frames = WriteOverlayVideo(*r.subject, *r.plane, *r.fit, GaitContacts(*r.gait),
-                                       r.markers, r.video, path, /*force=*/true,
-                                       r.overlay_options);
-  CheckVideoFrames(path, frames, folder.FinalPath(name).string());
+  folder.WriteInBackground(name, [&r, &folder, name] {
+    const std::filesystem::path path = folder.StagingPath(name);
+    const int frames = WriteOverlayVideo(*r.subject, *r.plane, *r.fit, GaitContacts(*r.gait),
+                                         r.markers, r.video, path, /*force=*/true,
+                                         r.overlay_options);
+    CheckVideoFrames(path, frames, folder.FinalPath(name).string());
+  });
 }
 
 // The exports for other tools (io/): OpenSim markers and motion, DeepLabCut pixels.
@@ -71,7 +76,8 @@ void WriteDlc(const TrialResults& r, StagedFolder& folder, const std::string& na
 // The trial report, built from the files already in the staging folder (as `gaitkit report`
 // builds it from a finished folder): the figures first, the page last.
 void WriteReportPage(const TrialResults&, StagedFolder& folder, const std::string& name) {
-  const TrialReport report = BuildTrialReport(folder.StagingDir());
+  const TrialReport report =
+      BuildTrialReport(folder.StagingDir(), [&folder] { folder.Await("overlay.mp4"); });
   std::error_code ec;
   std::filesystem::create_directories(folder.StagingPath("figures"), ec);
   Check(!ec, folder.FinalPath("figures").string() + ": cannot be created: " + ec.message());
@@ -183,6 +189,10 @@ WrittenOutputs WriteOutputs(const TrialResults& results,
     written.seconds.emplace_back(
         o->name,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  // A background write's time is its own thread's, not the moment it took to start.
+  for (auto& [name, seconds] : written.seconds) {
+    if (const double background = folder.Await(name); background > 0) seconds = background;
   }
   folder.Publish();
   return written;

@@ -295,8 +295,8 @@ std::vector<std::string> ReportFileNames() {
   return names;
 }
 
-TrialReport BuildTrialReport(const fs::path& dir) {
-  const TrialFolder t = ReadTrialFolder(dir);
+TrialReport BuildTrialReport(const fs::path& dir, const std::function<void()>& overlay_ready) {
+  TrialFolder t = ReadTrialFolder(dir);
   const SummaryNumbers num(t.summary);
   TrialReport report;
   for (auto family : {KinematicsFigures, EnergyFigures, QualityFigures}) {
@@ -305,6 +305,10 @@ TrialReport BuildTrialReport(const fs::path& dir) {
   DrawFigures(&report.figures);
   for (const ReportFigure& f : report.figures) {
     if (!f.Drawn()) report.notes.push_back("figure '" + f.title + "' left out: " + f.left_out);
+  }
+  if (overlay_ready) {
+    overlay_ready();
+    FindOverlay(dir, &t);
   }
   std::vector<OverlayStill> stills;
   std::string stills_reason;

@@ -10,6 +10,7 @@
 // (data-key="table1.step_length_mm"), so a test can check the page against the file.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,10 @@ struct TrialReport {
 };
 
 // Builds the report from `trial_dir` (throws Error when summary.json is absent or invalid).
-TrialReport BuildTrialReport(const std::filesystem::path& trial_dir);
+// `overlay_ready`, when given, is called after the figures are drawn and before the overlay's
+// stills are read: `run` encodes overlay.mp4 on another thread meanwhile, and this waits for it.
+TrialReport BuildTrialReport(const std::filesystem::path& trial_dir,
+                             const std::function<void()>& overlay_ready = {});
 
 // Builds the report from `trial_dir` and writes report.html and figures/<id>.svg into
 // `out_dir` (each atomically; figure files of figures now left out are removed so none is

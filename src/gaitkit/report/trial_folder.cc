@@ -95,12 +95,18 @@ TrialFolder ReadTrialFolder(const fs::path& dir) {
   table("markers.csv", &t.markers);
   table("events.csv", &t.events);
   table("steps.csv", &t.steps);
-  if (fs::is_regular_file(dir / "overlay.mp4")) {
-    t.overlay = dir / "overlay.mp4";
-  } else {
-    t.unavailable["overlay.mp4"] = "is absent (points were imported, or --no-overlay)";
-  }
+  FindOverlay(dir, &t);
   return t;
+}
+
+void FindOverlay(const fs::path& dir, TrialFolder* t) {
+  t->overlay.clear();
+  t->unavailable.erase("overlay.mp4");
+  if (fs::is_regular_file(dir / "overlay.mp4")) {
+    t->overlay = dir / "overlay.mp4";
+  } else {
+    t->unavailable["overlay.mp4"] = "is absent (points were imported, or --no-overlay)";
+  }
 }
 
 std::optional<double> JsonNumberAt(const nlohmann::json& j, const std::string& dotted_key) {

@@ -57,6 +57,9 @@ struct TrialFolder {
 // Throws Error when summary.json is absent or not JSON (the report needs it); every other
 // file is optional.
 TrialFolder ReadTrialFolder(const std::filesystem::path& dir);
+// Sets `t->overlay` (or its reason in `unavailable`) from whether DIR/overlay.mp4 is there now:
+// ReadTrialFolder's own look, again for a report whose overlay was still being encoded.
+void FindOverlay(const std::filesystem::path& dir, TrialFolder* t);
 
 // A number at a dotted key path of `j` ("table1.step_length_mm"), nullopt when absent or null.
 std::optional<double> JsonNumberAt(const nlohmann::json& j, const std::string& dotted_key);

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <chrono>
 #include <cerrno>
 #include <cstring>
 #include <system_error>
@@ -158,6 +159,11 @@ StagedFolder::StagedFolder(const fs::path& dir, const Keep& keep) : dir_(dir) {
 }
 
 StagedFolder::~StagedFolder() {
+  // A background writer still running writes into the staging folder: wait for it before the
+  // folder goes (its error, if any, no longer matters: this run has already failed).
+  for (auto& [name, job] : background_) {
+    if (job.valid()) job.wait();
+  }
   if (published_) return;
   std::error_code ignored;
   fs::remove_all(staging_, ignored);
@@ -191,7 +197,30 @@ void StagedFolder::WriteFile(const std::string& name, std::string_view content) 
   }
 }
 
+void StagedFolder::WriteInBackground(const std::string& name, std::function<void()> job) {
+  Check(!background_.contains(name) && !background_seconds_.contains(name),
+        FinalPath(name).string() + ": written twice in the background");
+  background_[name] = std::async(std::launch::async, [job = std::move(job)] {
+    const auto start = std::chrono::steady_clock::now();
+    job();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  });
+}
+
+double StagedFolder::Await(const std::string& name) {
+  if (const auto done = background_seconds_.find(name); done != background_seconds_.end())
+    return done->second;
+  const auto running = background_.find(name);
+  if (running == background_.end()) return 0;
+  std::future<double> job = std::move(running->second);
+  background_.erase(running);
+  const double seconds = job.get();  // rethrows the job's error
+  background_seconds_[name] = seconds;
+  return seconds;
+}
+
 void StagedFolder::Publish() {
+  while (!background_.empty()) Await(background_.begin()->first);
   SyncTree(staging_);
   std::error_code ec;
   const bool dir_exists = fs::exists(resolved_, ec);

@@ -15,6 +15,8 @@
 
 #include <filesystem>
 #include <functional>
+#include <future>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,7 +52,16 @@ class StagedFolder {
   // Error naming the final path and the system's reason (e.g. "No space left on device").
   void WriteFile(const std::string& name, std::string_view content);
 
-  // fsyncs the staging folder and swaps it into DIR's place; the previous DIR's content is then
+  // Makes `name` on its own thread: `job` writes StagingPath(name) itself (the overlay video,
+  // whose encoder writes the file), while the caller goes on writing the other files on this
+  // one. Returns at once. What `job` reads must outlive this folder (its destructor waits).
+  void WriteInBackground(const std::string& name, std::function<void()> job);
+  // Waits for `name`'s background write and rethrows its error; returns its wall time in
+  // seconds (again on later calls), or 0 when `name` was not written in the background.
+  double Await(const std::string& name);
+
+  // Awaits every background write (rethrowing the first error, in name order), then fsyncs
+  // the staging folder and swaps it into DIR's place; the previous DIR's content is then
   // removed. Throws Error when the rename fails (DIR is then unchanged).
   void Publish();
 
@@ -66,6 +77,8 @@ class StagedFolder {
   std::filesystem::path resolved_;  // absolute, symlinks resolved: what is renamed
   std::filesystem::path staging_;
   bool published_ = false;
+  std::map<std::string, std::future<double>> background_;  // running or not yet awaited
+  std::map<std::string, double> background_seconds_;       // awaited
 };
 
 }  // namespace gaitkit
