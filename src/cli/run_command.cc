@@ -12,6 +12,20 @@
 #include "gaitkit/util/error.h"
 
 namespace gaitkit::cli {
+namespace {
+
+// `text` read whole as a number; NaN when it is not one (or has anything after it).
+double WholeNumber(const std::string& text) {
+  std::size_t used = 0;
+  double v = std::nan("");
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+  }
+  return used == text.size() ? v : std::nan("");
+}
+
+}  // namespace
 
 Command RunCommand() {
   return {"run", "All stages on one trial: track, fit, gait, energy -> summary.json",
@@ -48,8 +62,10 @@ Command RunCommand() {
             sub->add_flag("--force", o->force, "Overwrite existing outputs");
             sub->add_flag("--no-overlay", *no_overlay, "Do not write overlay.mp4");
             sub->add_flag("--no-report", *no_report, "Do not write report.html and figures/");
-            sub->add_option("--overlay-scale", o->overlay_scale,
-                            "overlay.mp4's size relative to the video, in (0, 1] (default 1; "
+            auto overlay_scale = std::make_shared<std::string>("auto");
+            sub->add_option("--overlay-scale", *overlay_scale,
+                            "overlay.mp4's size relative to the video: auto (the default: halved "
+                            "until at most 960 px wide), or a number in (0, 1] (1: full size; "
                             "0.5 encodes a quarter of the pixels)");
             return [=] {
               RunOptions options = *o;
@@ -61,19 +77,21 @@ Command RunCommand() {
               options.report = !*no_report;
               if (std::isfinite(*incline)) options.incline_deg = *incline;
               try {
+                if (*overlay_scale != "auto") {
+                  const double v = WholeNumber(*overlay_scale);
+                  Check(v > 0 && v <= 1,
+                        "--overlay-scale: expected auto or a number in (0, 1], got '" +
+                            *overlay_scale + "'");
+                  options.overlay_scale = v;
+                }
                 if (!treadmill->empty()) {
                   if (*treadmill == "auto") {
                     options.treadmill.mode = TreadmillMode::kAuto;
                   } else if (*treadmill == "none") {
                     options.treadmill.mode = TreadmillMode::kNone;
                   } else {
-                    std::size_t used = 0;
-                    double v = std::nan("");
-                    try {
-                      v = std::stod(*treadmill, &used);
-                    } catch (const std::exception&) {
-                    }
-                    Check(used == treadmill->size() && std::isfinite(v) && v > 0,
+                    const double v = WholeNumber(*treadmill);
+                    Check(std::isfinite(v) && v > 0,
                           "--treadmill: expected auto, none or a belt speed in mm/s > 0, got '" +
                               *treadmill + "'");
                     options.treadmill.mode = TreadmillMode::kGiven;

@@ -146,8 +146,32 @@ TEST(FrameCache, KeepsFramesAtScaleWithinItsBudget) {
   cache.Add(3, Pattern(3));
   EXPECT_TRUE(cache.overflowed());
   EXPECT_TRUE(cache.frames().empty());  // all let go: the overlay decodes again
-  EXPECT_THROW(gaitkit::FrameCache(0.0, 1), gaitkit::Error);
+  EXPECT_THROW(gaitkit::FrameCache(-0.5, 1), gaitkit::Error);
   EXPECT_THROW(gaitkit::FrameCache(1.5, 1), gaitkit::Error);
+}
+
+// The default overlay size (issue 14): halved until at most 960 px wide, so 720p and 1080p
+// overlays are encoded at a quarter of the pixels, 4K at a sixteenth, and the bundled 640x480
+// samples whole.
+TEST(FrameCache, AutomaticScaleHalvesUntil960PxWide) {
+  EXPECT_EQ(gaitkit::AutoOverlayScale({640, 480}), 1.0);
+  EXPECT_EQ(gaitkit::AutoOverlayScale({960, 540}), 1.0);
+  EXPECT_EQ(gaitkit::AutoOverlayScale({1280, 720}), 0.5);
+  EXPECT_EQ(gaitkit::AutoOverlayScale({1920, 1080}), 0.5);
+  EXPECT_EQ(gaitkit::AutoOverlayScale({3840, 2160}), 0.25);
+  // Chosen at the first frame; at 1 nothing is kept (the overlay decodes again).
+  gaitkit::FrameCache small(gaitkit::FrameCache::kAutoScale, std::size_t{1} << 30);
+  EXPECT_EQ(small.scale(), gaitkit::FrameCache::kAutoScale);
+  for (int k = 0; k < 3; ++k) small.Add(k, Pattern(k));  // 320x240
+  EXPECT_EQ(small.scale(), 1.0);
+  EXPECT_TRUE(small.frames().empty());
+  EXPECT_FALSE(small.overflowed());
+  gaitkit::FrameCache wide(gaitkit::FrameCache::kAutoScale, std::size_t{1} << 30);
+  for (int k = 0; k < 2; ++k) wide.Add(k, cv::Mat(720, 1280, CV_8UC3, cv::Scalar(k, k, k)));
+  EXPECT_EQ(wide.scale(), 0.5);
+  ASSERT_EQ(wide.frames().size(), 2u);
+  EXPECT_EQ(wide.frames()[1].size(), cv::Size(640, 360));
+  EXPECT_EQ(wide.frames()[1].at<cv::Vec3b>(100, 100), cv::Vec3b(1, 1, 1));
 }
 
 }  // namespace

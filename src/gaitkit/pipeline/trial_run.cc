@@ -33,9 +33,9 @@ void RunOptions::Check() const {
   gaitkit::Check(camera.empty() == plane.empty(),
                  "run: --camera and --plane go together (the plane is calibrated with the camera)");
   gaitkit::Check(!out_dir.empty(), "run: -o DIR is required");
-  gaitkit::Check(overlay_scale > 0 && overlay_scale <= 1,
-                 "run: --overlay-scale must be in (0, 1] (0.5: half the width and height), got " +
-                     nlohmann::json(overlay_scale).dump());
+  gaitkit::Check(overlay_scale == FrameCache::kAutoScale || (overlay_scale > 0 && overlay_scale <= 1),
+                 "run: --overlay-scale must be 'auto' or in (0, 1] (0.5: half the width and "
+                 "height), got " + nlohmann::json(overlay_scale).dump());
 }
 
 RunResult RunTrial(const RunOptions& options) {
@@ -77,9 +77,10 @@ RunResult RunTrial(const RunOptions& options) {
   // decoding the video twice. A full-size one decodes again: keeping every 2.7 MB frame of a
   // 720p video cost more in page faults than the second decode saves (bench/speed.sh, 10 s at
   // 720p: 13.2-13.7 s decoding again against 14.9-17.5 s keeping the frames; at scale 0.5,
-  // 6.6-8.6 s keeping them against 11.8-12.8 s decoding again).
+  // 6.6-8.6 s keeping them against 11.8-12.8 s decoding again). The automatic scale is chosen
+  // by the cache at the first frame.
   std::optional<FrameCache> frames;
-  if (from_video && options.overlay && options.overlay_scale < 1)
+  if (from_video && results.overlay && options.overlay_scale < 1)
     frames.emplace(options.overlay_scale, options.overlay_cache_bytes);
   if (from_video) {
     results.markers =
@@ -170,10 +171,15 @@ RunResult RunTrial(const RunOptions& options) {
       TrialSummaryJson(results, sources, tracked_fraction, warnings));
   result.warnings = warnings;
 
-  results.overlay_options = {options.overlay_scale, frames ? &*frames : nullptr,
-                             &*results.treadmill};
+  const double overlay_scale =
+      frames && frames->scale() != FrameCache::kAutoScale ? frames->scale()
+      : options.overlay_scale == FrameCache::kAutoScale   ? 1.0  // no frame was decoded
+                                                          : options.overlay_scale;
+  results.overlay_options = {overlay_scale, frames ? &*frames : nullptr, &*results.treadmill};
   const WrittenOutputs written = WriteOutputs(results, plan, options.out_dir, options.force);
   result.files = written.files;
+  // The overlay is encoded on its own thread while the tables and figures are written: the two
+  // times overlap ("write" includes the report's wait for the overlay's stills).
   double write_s = 0, overlay_s = 0;
   for (const auto& [name, seconds] : written.seconds)
     (name == "overlay.mp4" ? overlay_s : write_s) += seconds;

@@ -30,7 +30,8 @@ struct RunOptions {
   bool force = false;
   bool overlay = true;  // write overlay.mp4 when a video is given
   bool report = true;   // write report.html and figures/*.svg (html_report.h)
-  double overlay_scale = 1.0;  // its size relative to the video, (0, 1]
+  // Its size relative to the video, (0, 1], or FrameCache::kAutoScale (AutoOverlayScale).
+  double overlay_scale = 0;
   // The frames decoded for tracking are kept for the overlay up to this many bytes (at the
   // overlay's scale: 1.66 GB for 10 s of 720p at 60 fps); a longer video is decoded again.
   std::size_t overlay_cache_bytes = std::size_t{2} << 30;

@@ -10,11 +10,22 @@ namespace gaitkit {
 
 FrameCache::FrameCache(double scale, std::size_t budget_bytes)
     : scale_(scale), budget_bytes_(budget_bytes) {
-  Check(scale > 0 && scale <= 1, "overlay scale must be in (0, 1], got " + std::to_string(scale));
+  Check(scale == kAutoScale || (scale > 0 && scale <= 1),
+        "overlay scale must be in (0, 1], got " + std::to_string(scale));
+}
+
+double AutoOverlayScale(cv::Size video) {
+  double scale = 1;
+  while (video.width * scale > 960) scale /= 2;
+  return scale;
 }
 
 void FrameCache::Add(int index, const cv::Mat& bgr) {
-  if (overflowed_) return;
+  if (index == 0 && scale_ == kAutoScale) {
+    scale_ = AutoOverlayScale(bgr.size());
+    keeping_ = scale_ < 1;
+  }
+  if (overflowed_ || !keeping_) return;
   Check(index == static_cast<int>(frames_.size()), "frame cache: frames must come in order");
   const cv::Size size = OverlayFrameSize(bgr.size(), scale_);
   const std::size_t bytes = static_cast<std::size_t>(size.area()) * bgr.elemSize();

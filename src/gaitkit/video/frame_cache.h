@@ -13,9 +13,20 @@
 
 namespace gaitkit {
 
+// The overlay's scale when the user names none (`run --overlay-scale auto`, the default): the
+// video's own size halved until it is at most 960 px wide (1280x720 -> 640x360, 1920x1080 ->
+// 960x540; the bundled 640x480 samples stay whole). Why: on 2 cores a full-size 720p overlay
+// cannot keep up with the decoder (x264 alone then costs ~80 % of the decoding's CPU;
+// bench/speed.sh), while 960 px is more than the report shows. Halving keeps the shrink an
+// exact 2x2 (4x4, ...) average.
+double AutoOverlayScale(cv::Size video);
+
 class FrameCache {
  public:
-  // `scale` in (0, 1]: the size frames are kept at (see OverlayFrameSize).
+  static constexpr double kAutoScale = 0;
+  // `scale` in (0, 1]: the size frames are kept at (see OverlayFrameSize). kAutoScale: chosen
+  // at the first frame by AutoOverlayScale; when that is 1 nothing is kept (at full size the
+  // fresh memory costs more than decoding again, see trial_run.cc) and scale() says 1.
   FrameCache(double scale, std::size_t budget_bytes);
 
   // Frame `index` (in order, from 0) as decoded. At scale 1 the buffer is shared, not copied:
@@ -23,6 +34,7 @@ class FrameCache {
   void Add(int index, const cv::Mat& bgr);
 
   bool overflowed() const { return overflowed_; }
+  // The scale the frames are kept at; kAutoScale until the first frame when it was asked for.
   double scale() const { return scale_; }
   const std::vector<cv::Mat>& frames() const { return frames_; }
 
@@ -30,6 +42,7 @@ class FrameCache {
   double scale_;
   std::size_t budget_bytes_, used_bytes_ = 0;
   bool overflowed_ = false;
+  bool keeping_ = true;  // false: an automatic scale of 1 (the overlay decodes again)
   std::vector<cv::Mat> frames_;
 };
 
