@@ -5,8 +5,8 @@
 #              with sensor noise by x264 at CRF 18 (~20 Mbit/s, like a real camera's file)
 #   dove_slow  the bundled sample (79 frames, ~0.75 Mbit/s)
 # For each: decode-only (`ffmpeg -i F -f null -`), `gaitkit track`, `gaitkit run` with the
-# overlay (and with --overlay-scale 0.5), best of $RUNS; ratio = decode time / step time (the
-# goals: run >= 0.7, track >= 0.9). The run's own stage times come from its last line. Then
+# overlay at its default size (and at full size, --overlay-scale 1), best of $RUNS;
+# ratio = decode time / step time (the goals: run >= 0.7, track >= 0.9). The run's own stage times come from its last line. Then
 # the fit's time per 1000 frames per leg with the per-frame angle sd (bench/fit_bench, when
 # built with -DGAITKIT_BUILD_BENCH=ON; goal <= 0.1 s).
 #
@@ -73,10 +73,17 @@ bench_file() {
   best_of run "$gaitkit" run --subject "$subject" --camera "$camera" --plane "$plane" \
     --video "$video" -o "$work/out_run" --force
   local stages; stages=$(grep -o '([a-z].* s)$' "$work/best.out" || true)
-  local half_stages=""
-  if "$gaitkit" run --help 2>/dev/null | grep -q -- --overlay-scale; then
+  # The other overlay size: full size when the default is `auto` (halved until <= 960 px
+  # wide), else (an older build, full size by default) half size.
+  local half_stages="" other_scale=""
+  if "$gaitkit" run --help 2>/dev/null | grep -q -- "--overlay-scale.*auto"; then
+    other_scale=1
+  elif "$gaitkit" run --help 2>/dev/null | grep -q -- --overlay-scale; then
+    other_scale=0.5
+  fi
+  if [ -n "$other_scale" ]; then
     best_of run_half "$gaitkit" run --subject "$subject" --camera "$camera" --plane "$plane" \
-      --video "$video" -o "$work/out_half" --force --overlay-scale 0.5
+      --video "$video" -o "$work/out_half" --force --overlay-scale "$other_scale"
     half_stages=$(grep -o '([a-z].* s)$' "$work/best.out" || true)
   fi
   printf '%-34s %8s %8s %8s %8s\n' "step (best of $runs)" "wall s" "fps" "ratio" "cpu s"
@@ -84,10 +91,10 @@ bench_file() {
     'BEGIN{printf "%-34s %8.2f %8.0f %8.2f %8.2f\n", n, t, f/t, d/t, c}'; }
   row "ffmpeg decode only" "$decode" "$decode_cpu"
   row "gaitkit track" "$track" "$track_cpu"
-  row "gaitkit run (overlay)" "$run" "$run_cpu"
-  [ -n "${run_half:-}" ] && row "gaitkit run (--overlay-scale 0.5)" "$run_half" "$run_half_cpu"
+  row "gaitkit run (overlay, default)" "$run" "$run_cpu"
+  [ -n "${run_half:-}" ] && row "gaitkit run (--overlay-scale $other_scale)" "$run_half" "$run_half_cpu"
   echo "run stages: $stages"
-  [ -n "$half_stages" ] && echo "run stages at 0.5: $half_stages"
+  [ -n "$half_stages" ] && echo "run stages at --overlay-scale $other_scale: $half_stages"
   return 0
 }
 
