@@ -139,13 +139,19 @@ TEST(FrameCache, KeepsFramesAtScaleWithinItsBudget) {
   // Half scale: 160x120x3 = 57600 bytes a frame; the budget holds exactly 3.
   gaitkit::FrameCache cache(0.5, 3 * 57600);
   for (int k = 0; k < 3; ++k) cache.Add(k, Pattern(k));
+  cache.Finish();
   EXPECT_FALSE(cache.overflowed());
   ASSERT_EQ(cache.frames().size(), 3u);
   EXPECT_EQ(cache.frames()[2].size(), cv::Size(160, 120));
   EXPECT_NEAR(BarLeft(cache.frames()[2]), 6, 1);  // 12 px at full size
-  cache.Add(3, Pattern(3));
-  EXPECT_TRUE(cache.overflowed());
-  EXPECT_TRUE(cache.frames().empty());  // all let go: the overlay decodes again
+  EXPECT_THROW(cache.Add(3, Pattern(3)), gaitkit::Error);  // after Finish
+  gaitkit::FrameCache over(0.5, 3 * 57600);
+  for (int k = 0; k < 4; ++k) over.Add(k, Pattern(k));
+  over.Finish();
+  EXPECT_TRUE(over.overflowed());
+  EXPECT_TRUE(over.frames().empty());  // all let go: the overlay decodes again
+  gaitkit::FrameCache order(0.5, 3 * 57600);
+  EXPECT_THROW(order.Add(1, Pattern(1)), gaitkit::Error);  // frames must come in order
   EXPECT_THROW(gaitkit::FrameCache(-0.5, 1), gaitkit::Error);
   EXPECT_THROW(gaitkit::FrameCache(1.5, 1), gaitkit::Error);
 }
@@ -163,12 +169,14 @@ TEST(FrameCache, AutomaticScaleHalvesUntil960PxWide) {
   gaitkit::FrameCache small(gaitkit::FrameCache::kAutoScale, std::size_t{1} << 30);
   EXPECT_EQ(small.scale(), gaitkit::FrameCache::kAutoScale);
   for (int k = 0; k < 3; ++k) small.Add(k, Pattern(k));  // 320x240
+  small.Finish();
   EXPECT_EQ(small.scale(), 1.0);
   EXPECT_TRUE(small.frames().empty());
   EXPECT_FALSE(small.overflowed());
   gaitkit::FrameCache wide(gaitkit::FrameCache::kAutoScale, std::size_t{1} << 30);
   for (int k = 0; k < 2; ++k) wide.Add(k, cv::Mat(720, 1280, CV_8UC3, cv::Scalar(k, k, k)));
-  EXPECT_EQ(wide.scale(), 0.5);
+  EXPECT_EQ(wide.scale(), 0.5);  // known as soon as the first frame is in
+  wide.Finish();
   ASSERT_EQ(wide.frames().size(), 2u);
   EXPECT_EQ(wide.frames()[1].size(), cv::Size(640, 360));
   EXPECT_EQ(wide.frames()[1].at<cv::Vec3b>(100, 100), cv::Vec3b(1, 1, 1));

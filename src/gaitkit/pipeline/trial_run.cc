@@ -87,6 +87,7 @@ RunResult RunTrial(const RunOptions& options) {
         TrackVideo(TrackModelOf(subject), *results.plane, options.video, &*results.track,
                    frames ? FrameCallback([&](int f, const cv::Mat& bgr) { frames->Add(f, bgr); })
                           : FrameCallback());
+    if (frames) frames->Finish();
     tracked_fraction = results.track->tracked_fraction;
     warnings.insert(warnings.end(), results.track->warnings.begin(),
                     results.track->warnings.end());

@@ -8,11 +8,19 @@
 
 namespace gaitkit {
 
+namespace {
+// Frames handed over but not yet shrunk (2.7 MB each at 720p, shared with the decoder's).
+constexpr std::size_t kQueueFrames = 8;
+}  // namespace
+
 FrameCache::FrameCache(double scale, std::size_t budget_bytes)
     : scale_(scale), budget_bytes_(budget_bytes) {
   Check(scale == kAutoScale || (scale > 0 && scale <= 1),
         "overlay scale must be in (0, 1], got " + std::to_string(scale));
+  thread_ = std::thread(&FrameCache::Shrink, this);
 }
+
+FrameCache::~FrameCache() { Finish(); }
 
 double AutoOverlayScale(cv::Size video) {
   double scale = 1;
@@ -21,12 +29,46 @@ double AutoOverlayScale(cv::Size video) {
 }
 
 void FrameCache::Add(int index, const cv::Mat& bgr) {
+  Check(index == next_index_++, "frame cache: frames must come in order");
+  std::unique_lock<std::mutex> lock(mutex_);
+  Check(!finishing_, "frame cache: a frame added after Finish()");
+  // The scale is decided here, before the frame is queued, so scale() is known at once.
   if (index == 0 && scale_ == kAutoScale) {
     scale_ = AutoOverlayScale(bgr.size());
     keeping_ = scale_ < 1;
   }
-  if (overflowed_ || !keeping_) return;
-  Check(index == static_cast<int>(frames_.size()), "frame cache: frames must come in order");
+  if (!keeping_) return;
+  changed_.wait(lock, [&] { return queue_.size() < kQueueFrames; });
+  queue_.push_back(bgr);
+  changed_.notify_all();
+}
+
+void FrameCache::Finish() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finishing_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void FrameCache::Shrink() {
+  for (;;) {
+    cv::Mat frame;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return !queue_.empty() || finishing_; });
+      if (queue_.empty()) return;  // finishing, and all done
+      frame = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    changed_.notify_all();
+    Keep(frame);
+  }
+}
+
+void FrameCache::Keep(const cv::Mat& bgr) {
+  if (overflowed_) return;
   const cv::Size size = OverlayFrameSize(bgr.size(), scale_);
   const std::size_t bytes = static_cast<std::size_t>(size.area()) * bgr.elemSize();
   if (used_bytes_ + bytes > budget_bytes_) {

@@ -6,9 +6,16 @@
 // Memory is bounded: once the frames
 // would need more than `budget_bytes`, the cache lets them all go and says so (`overflowed`),
 // and the overlay decodes the video again (slower, same output).
+// The shrinking runs on the cache's own thread (a bounded queue of shared, uncopied frames), so
+// the tracking loop that hands the frames over does not wait for it; the kept frames are the
+// same whatever the timing (each is the shrunk copy of its own frame, in order).
 
+#include <condition_variable>
 #include <cstddef>
+#include <deque>
+#include <mutex>
 #include <opencv2/core.hpp>
+#include <thread>
 #include <vector>
 
 namespace gaitkit {
@@ -28,10 +35,15 @@ class FrameCache {
   // at the first frame by AutoOverlayScale; when that is 1 nothing is kept (at full size the
   // fresh memory costs more than decoding again, see trial_run.cc) and scale() says 1.
   FrameCache(double scale, std::size_t budget_bytes);
+  ~FrameCache();
+  FrameCache(const FrameCache&) = delete;
+  FrameCache& operator=(const FrameCache&) = delete;
 
-  // Frame `index` (in order, from 0) as decoded. At scale 1 the buffer is shared, not copied:
-  // the caller must not draw into it afterwards.
+  // Frame `index` (in order, from 0) as decoded. The buffer is shared, not copied (at scale 1
+  // it is what is kept): the caller must not draw into it afterwards.
   void Add(int index, const cv::Mat& bgr);
+  // Waits until every added frame is kept (or let go). Call it before the accessors below.
+  void Finish();
 
   bool overflowed() const { return overflowed_; }
   // The scale the frames are kept at; kAutoScale until the first frame when it was asked for.
@@ -39,11 +51,20 @@ class FrameCache {
   const std::vector<cv::Mat>& frames() const { return frames_; }
 
  private:
+  void Keep(const cv::Mat& bgr);  // on the cache's thread
+  void Shrink();                  // the cache's thread
+
   double scale_;
   std::size_t budget_bytes_, used_bytes_ = 0;
   bool overflowed_ = false;
   bool keeping_ = true;  // false: an automatic scale of 1 (the overlay decodes again)
+  int next_index_ = 0;
   std::vector<cv::Mat> frames_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<cv::Mat> queue_;  // handed over, not yet shrunk
+  bool busy_ = false, finishing_ = false;
+  std::thread thread_;  // last: started once everything above is set
 };
 
 // The overlay's frame size for a video of `size` at `scale`: rounded to even numbers (H.264
