@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <exception>
 #include <filesystem>
 #include <opencv2/core.hpp>
 
@@ -78,6 +79,10 @@ cv::FileStorage OpenFileStorage(const std::string& path) {
     fs.open(path, cv::FileStorage::READ);
   } catch (const cv::Exception& e) {
     throw Error(path + ": not an OpenCV FileStorage YAML/XML file (" + e.err + ")");
+  } catch (const std::exception& e) {
+    // OpenCV 4.6's YAML parser lets std::length_error out of some malformed maps (an empty
+    // key after a nested key, found by fuzz_camera_yaml): bad input, not an internal error.
+    throw Error(path + ": not an OpenCV FileStorage YAML/XML file (" + e.what() + ")");
   }
   Check(fs.isOpened(), path + ": cannot open as an OpenCV FileStorage file");
   return fs;
