@@ -6,7 +6,10 @@
 # Builds with clang into build-fuzz/ (or $GAITKIT_FUZZ_BUILD_DIR). New inputs that reach new
 # code go to build-fuzz/corpus/<target> (the checked-in seeds stay as they are); a crash
 # leaves build-fuzz/crashes/<target>/crash-* and makes the script exit 1 after the others ran.
-# Put each crash into tests/fuzz/regressions/<target>/ so fuzz_regression_test replays it.
+# Put each crash into tests/fuzz/regressions/<target>/ so fuzz_replay_test replays it.
+# Only the targets asked for are built, and each links only its readers' sources
+# (tests/fuzz/CMakeLists.txt), not the fit/gait/dynamics layers: a cold build of all 14 is
+# ~60 compiles. Run it under nice (e.g. nice -n 10) on a shared machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 minutes="${1:?usage: scripts/fuzz.sh MINUTES [TARGET...]}"
@@ -23,7 +26,7 @@ if [ ${#targets[@]} -eq 0 ]; then
   mapfile -t targets < <(sed -n '/^set(GAITKIT_FUZZ_TARGETS/,/^)/p' "$root/tests/fuzz/CMakeLists.txt" |
                          sed '1d;$d' | tr -d ' ')
 fi
-# Release (-O3) as the product is built, with debug lines for the reports.
+# Optimised (-O2) with debug lines for the reports.
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
   -DGAITKIT_FUZZ=ON -DGAITKIT_SANITIZE=ON -DGAITKIT_WERROR=OFF \
@@ -46,8 +49,8 @@ for target in "${targets[@]}"; do
     tail -n 40 "$build_dir/fuzz_$target.log" >&2
     failed+=("$target")
   else
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build_dir/fuzz_$target.log" |
-      tr '\n' ' ' && echo
+    echo "fuzz: $target $(grep -E "stat::(number_of_executed_units|new_units_added|peak_rss_mb)" \
+      "$build_dir/fuzz_$target.log" | tr -s ' \n' ' ')"
   fi
 done
 if [ ${#failed[@]} -gt 0 ]; then
