@@ -8,7 +8,10 @@ namespace gaitkit {
 
 FrameReader::FrameReader(const std::filesystem::path& video, int queue_frames)
     : capacity_(static_cast<std::size_t>(std::max(1, queue_frames))) {
-  capture_.open(video.string());
+  // FFmpeg only: with CAP_ANY a file FFmpeg refuses falls through to the camera backends,
+  // and gPhoto2's USB autodetection leaks (LeakSanitizer, video_test: 45 KB from
+  // libusb_get_device_list per refused file); no camera backend reads a video file anyway.
+  capture_.open(video.string(), cv::CAP_FFMPEG);
   Check(capture_.isOpened(), video.string() +
                                  ": cannot be opened as a video (corrupt, or a codec FFmpeg does "
                                  "not know?)");
