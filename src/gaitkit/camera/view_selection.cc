@@ -125,7 +125,9 @@ CollectedViews CollectVideoViews(const BoardDetector& detector, const std::strin
   Check(std::filesystem::exists(video), video + ": file not found");
   cv::VideoCapture capture;
   try {
-    capture.open(video);
+    // FFmpeg only: with CAP_ANY a file FFmpeg refuses falls through to the camera backends,
+    // and gPhoto2's USB autodetection leaks (LeakSanitizer, camera_test: 22 KB).
+    capture.open(video, cv::CAP_FFMPEG);
   } catch (const cv::Exception&) {
   }
   Check(capture.isOpened(), video + ": cannot open the video (not a video or unsupported codec)");
