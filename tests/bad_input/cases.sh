@@ -266,6 +266,10 @@ case_plane_rows_disagree_with_data() {
     "$sample/plane.yaml" >"$dir/plane.yaml"
   run_with 1 "$sample/camera.yaml" "$dir/plane.yaml" "plane.yaml" "tvec"
 }
+case_plane_parser_hang() {  # fuzz_plane_yaml: OpenCV 4.6's YAML parser loops for ever on it
+  printf '%%YAML:1.0\n---\n  a: 1\n --\n  -\n' >"$dir/plane.yaml"
+  run_with 1 "$sample/camera.yaml" "$dir/plane.yaml" "plane.yaml" "did not finish"
+}
 case_plane_missing_rvec() {
   sed 's/^rvec:/old_rvec:/' "$sample/plane.yaml" >"$dir/plane.yaml"
   run_with 1 "$sample/camera.yaml" "$dir/plane.yaml" "plane.yaml" "rvec"

@@ -1,6 +1,13 @@
 #include "gaitkit/camera/camera_file.h"
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <ctime>
 #include <exception>
 #include <filesystem>
@@ -71,9 +78,49 @@ void WriteCameraFile(const std::string& path, const IntrinsicCalibration& calibr
   WriteFileAtomically(path, CameraFileText(calibration), overwrite);
 }
 
+namespace {
+
+// OpenCV 4.6's YAML parser loops for ever on some malformed files (fuzz_plane_yaml found one:
+// tests/fuzz/regressions/plane_yaml/reduced_parser_hang.yaml), and a parse cannot be stopped
+// from inside. So the file is first parsed in a child process given a time limit (2 s plus
+// 1 s per MiB; a valid calibration file of 8 MiB, the largest accepted, parses in well under
+// that); one that does not finish is refused. Costs a fork (a few ms) per file.
+void CheckParserFinishes(const std::string& path) {
+  const pid_t child = ::fork();
+  if (child < 0) return;  // no process to spare: parse directly, unguarded
+  if (child == 0) {
+    try {
+      cv::FileStorage fs(path, cv::FileStorage::READ);
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  const double limit_s = 2.0 + (ec ? 0.0 : static_cast<double>(bytes) / (1 << 20));
+  const auto start = std::chrono::steady_clock::now();
+  for (;;) {
+    int status = 0;
+    const pid_t done = ::waitpid(child, &status, WNOHANG);
+    if (done == child || (done < 0 && errno != EINTR)) return;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+        limit_s) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      throw Error(path + ": not a readable OpenCV FileStorage YAML/XML file (OpenCV's parser " +
+                  "did not finish within " + std::to_string(static_cast<int>(limit_s)) +
+                  " s; a malformed file, e.g. a line less indented than the key before it)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+}  // namespace
+
 cv::FileStorage OpenFileStorage(const std::string& path) {
   Check(std::filesystem::exists(path), path + ": file not found");
   CheckFileSize(path, kMaxYamlFileBytes, "calibration file");
+  CheckParserFinishes(path);
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
