@@ -63,6 +63,7 @@ target_compile_definitions(track_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gait
 add_dependencies(track_test gaitkit)
 gaitkit_add_test(fit_test
   SOURCES fit/leg_fit_test.cc fit/banded_covariance_test.cc
+          fit/pose_determination_test.cc
   DEPS gaitkit::fit gaitkit::synth)
 gaitkit_add_test(synth_test
   SOURCES synth/synthetic_gait_test.cc synth/renderer_test.cc
@@ -156,3 +157,8 @@ gaitkit_add_test(video_test
   SOURCES video/video_io_test.cc
   DEPS gaitkit::video)
 add_subdirectory(stress)
+# The measured pipeline's energy (fit → smoother → energy) against the closed-form truth of
+# tests/support/closed_form_energy.h (issue 17).
+gaitkit_add_test(measured_energy_test
+  SOURCES pipeline/measured_energy_test.cc
+  DEPS gaitkit::pipeline gaitkit::fit gaitkit::synth nlohmann_json::nlohmann_json)

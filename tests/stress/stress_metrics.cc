@@ -181,6 +181,8 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
   }
 
   // Knee and ankle over observed frames; bridged share of each leg's wholly visible frames.
+  // "Bridged" is joints.csv's column: the frame's markers did not determine every joint angle
+  // (fit/pose_determination.h), not merely "a marker was missing".
   const Csv joints = ReadCsv(run_dir / "joints.csv");
   const Csv truth_joints = ReadCsv(synth_dir / "truth_joints.csv");
   std::map<std::pair<std::string, int>, const std::vector<std::string>*> truth_joint_at;

@@ -14,6 +14,7 @@
 
 #include "gaitkit/fit/banded_covariance.h"
 #include "gaitkit/fit/cost_functions.h"
+#include "gaitkit/fit/pose_determination.h"
 #include "gaitkit/geometry/planar_leg_ik.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/stats.h"
@@ -458,20 +459,37 @@ LegFitResult CollectResult(const LegFitContext& c, const LegFitUnknowns& u,
   result.num_markers = kept;
   result.length_fitted = fitted;
   result.length_notes = length_notes;
-  int max_seen = 0;
-  for (int k = 0; k < n; ++k) max_seen = std::max(max_seen, count[k]);
   std::vector<double> frame_residuals;
   for (int k = 0; k < n; ++k) {
     if (count[k]) {
       result.residual_m[k] = std::sqrt(sum_sq[k] / count[k]);
       frame_residuals.push_back(result.residual_m[k]);
     }
-    result.bridged[k] = count[k] < max_seen;
     double x, y, angle;
     PlanarFrame(leg, frames, frames.foot, lengths.data(), q[k].data(), &x, &y, &angle);
     result.foot_m.push_back(hip[k] + Eigen::Vector2d(x, y));
   }
   result.residual_median_m = UpperMedian(frame_residuals);
+
+  // Which angles each frame's own observations fix (the kept markers and the tags).
+  std::vector<std::vector<PoseObservation>> seen(n);
+  for (std::size_t i = 0; i < obs.markers.size(); ++i) {
+    if (rejected[i]) continue;
+    const MarkerObservation& m = obs.markers[i];
+    seen[m.frame].push_back(
+        {m.chain_frame, m.offset_m, m.sigma_m > 0 ? m.sigma_m : options.marker_sigma_m, 0.0});
+  }
+  for (const SegmentAngleObservation& a : obs.angles) {
+    if (a.frame >= 0 && a.frame < n)
+      seen[a.frame].push_back(
+          {a.chain_frame, Eigen::Vector2d::Zero(), 0.0, options.segment_angle_sigma_rad});
+  }
+  result.angle_bridged.assign(n, {true, true, true});
+  for (int k = 0; k < n; ++k) {
+    const PoseDetermination d = DeterminePose(leg, frames, lengths, q[k], seen[k]);
+    for (int j = 0; j < 3; ++j) result.angle_bridged[k][j] = !d.angle_determined[j];
+    result.bridged[k] = !d.Determined();
+  }
   const double stand_out =
       std::max(kHighResidualFactor * result.residual_median_m, options.marker_sigma_m);
   std::vector<bool> has_rejected(n, false);

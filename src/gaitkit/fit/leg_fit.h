@@ -86,7 +86,12 @@ struct LegFitResult {
   std::vector<Eigen::Vector2d> hip_m;   // sagittal, per frame
   std::vector<Eigen::Vector2d> foot_m;  // end of the chain, per frame
   std::vector<double> residual_m;       // RMS marker residual per frame (NaN: no marker)
-  std::vector<bool> bridged;            // true where a marker of the leg was missing
+  // Per frame, θ2, θ3, θ4 not determined by the frame's own observations (kept markers and
+  // tags, fit/pose_determination.h): the smoothness prior set that angle.
+  std::vector<std::array<bool, 3>> angle_bridged;
+  // Per frame, the pose not determined by the frame's observations: an angle or the hip
+  // bridged, so the foot's position is the prior's too (not merely "a marker was missing").
+  std::vector<bool> bridged;
   double rms_m = 0;                     // over all marker residuals
   int num_markers = 0;                  // marker residuals in rms_m (the kept ones)
   std::vector<int> rejected_markers;    // indices into the observations' markers: gross errors

@@ -193,21 +193,23 @@ double TrialFitRmsMm(const TrialFit& fit) {
 std::vector<JointAngleRange> JointAngleRanges(const TrialFit& fit) {
   std::vector<JointAngleRange> ranges;
   for (const LegFitResult& leg : fit.legs) {
-    // Observed frames only: a bridged frame holds the prior's guess (pinned at a joint limit on
-    // dove_slow's far leg), not a measured angle.
+    // Observed frames only, per angle: where the frame's markers did not fix an angle, it holds
+    // the prior's guess (pinned at a joint limit on dove_slow's far leg), not a measurement.
     double kmin = 1e9, kmax = -1e9, amin = 1e9, amax = -1e9;
     int bridged = 0;
     for (std::size_t k = 0; k < leg.q.size(); ++k) {
-      if (k < leg.bridged.size() && leg.bridged[k]) {
-        ++bridged;
-        continue;
-      }
+      if (k < leg.bridged.size() && leg.bridged[k]) ++bridged;
+      const bool knee_seen = k >= leg.angle_bridged.size() || !leg.angle_bridged[k][1];
+      const bool ankle_seen = k >= leg.angle_bridged.size() || !leg.angle_bridged[k][2];
       const Eigen::Vector3d& q = leg.q[k];
-      kmin = std::min(kmin, q[1] * kRadToDeg), kmax = std::max(kmax, q[1] * kRadToDeg);
-      amin = std::min(amin, q[2] * kRadToDeg), amax = std::max(amax, q[2] * kRadToDeg);
+      if (knee_seen)
+        kmin = std::min(kmin, q[1] * kRadToDeg), kmax = std::max(kmax, q[1] * kRadToDeg);
+      if (ankle_seen)
+        amin = std::min(amin, q[2] * kRadToDeg), amax = std::max(amax, q[2] * kRadToDeg);
     }
     const double share = leg.q.empty() ? 0.0 : static_cast<double>(bridged) / leg.q.size();
-    ranges.push_back({leg.leg, kmin, kmax, amin, amax, kmin <= kmax, share});
+    ranges.push_back({leg.leg, kmin, kmax, amin, amax, kmin <= kmax && amin <= amax, kmin <= kmax,
+                      amin <= amax, share});
   }
   return ranges;
 }

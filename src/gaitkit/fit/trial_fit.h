@@ -50,12 +50,14 @@ double TrialFrameRate(const TrialFit& fit);
 // The RMS over every marker residual of all legs, mm (0 without residuals).
 double TrialFitRmsMm(const TrialFit& fit);
 
-// The range of the fitted knee (θ3) and ankle (θ4) angles over the trial's observed frames
-// (not bridged), per leg, and the share of frames that were bridged.
+// The range of the fitted knee (θ3) and ankle (θ4) angles, each over the frames whose own
+// markers determined that angle (LegFitResult::angle_bridged false), per leg, and the share of
+// frames whose pose was bridged (LegFitResult::bridged).
 struct JointAngleRange {
   std::string leg;
   double knee_min_deg = 0, knee_max_deg = 0, ankle_min_deg = 0, ankle_max_deg = 0;
-  bool observed = false;  // some frame was observed (else the ranges are meaningless)
+  bool observed = false;  // both angles observed in some frame (else a range is meaningless)
+  bool knee_observed = false, ankle_observed = false;  // each on its own
   double bridged_fraction = 0;
 };
 std::vector<JointAngleRange> JointAngleRanges(const TrialFit& fit);

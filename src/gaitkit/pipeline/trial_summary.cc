@@ -18,8 +18,9 @@ namespace {
 // 72-88 % of marker-frames, so only under 60 % says the tracking itself is failing.
 constexpr double kLowTrackedFraction = 0.6;
 constexpr double kHighFitRmsFactor = 3.0;  // fit RMS over 3 × the markers' sigma
-// A leg whose pose the fit's prior bridged (a marker missing) in more than this share of the
-// frames: its angles there are guesses, and its summary ranges exclude them.
+// A leg whose pose the fit's prior bridged (the frame's markers did not determine every joint
+// angle, fit/pose_determination.h) in more than this share of the frames: its angles there
+// are guesses, and its summary ranges exclude them.
 constexpr double kHighBridgedFraction = 0.2;
 
 }  // namespace
@@ -46,9 +47,9 @@ std::vector<std::string> TrialQualityWarnings(const Subject& subject, double tra
     if (range.bridged_fraction <= kHighBridgedFraction) continue;
     char w[240];
     std::snprintf(w, sizeof w,
-                  "leg '%s' bridged in %.1f %% of its frames (over %.0f %%): the fit's prior, "
-                  "not a marker, gives its angles there; its ranges and cycles use the "
-                  "observed frames only",
+                  "leg '%s' bridged in %.1f %% of its frames (over %.0f %%): its markers there "
+                  "did not determine every joint angle, so the fit's prior gives them; its "
+                  "ranges and cycles use the observed frames only",
                   range.leg.c_str(), 100 * range.bridged_fraction, 100 * kHighBridgedFraction);
     warnings.push_back(w);
   }
@@ -92,10 +93,13 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
   s["gait"] = GaitJson(gait);
   nlohmann::json bridged_share = nlohmann::json::object();
   for (const JointAngleRange& range : JointAngleRanges(fit)) {
-    auto limit = [&](double v) { return range.observed ? nlohmann::json(v) : nlohmann::json(); };
+    // Each angle's range over the frames that observed it; null where none did.
+    auto limit = [](bool seen, double v) { return seen ? nlohmann::json(v) : nlohmann::json(); };
+    const bool k = range.knee_observed, a = range.ankle_observed;
     s["angles_deg"][range.leg] = {
-        {"knee", {{"min", limit(range.knee_min_deg)}, {"max", limit(range.knee_max_deg)}}},
-        {"ankle", {{"min", limit(range.ankle_min_deg)}, {"max", limit(range.ankle_max_deg)}}}};
+        {"knee", {{"min", limit(k, range.knee_min_deg)}, {"max", limit(k, range.knee_max_deg)}}},
+        {"ankle",
+         {{"min", limit(a, range.ankle_min_deg)}, {"max", limit(a, range.ankle_max_deg)}}}};
     bridged_share[range.leg] = range.bridged_fraction;
   }
   if (r.treadmill) {
