@@ -1,4 +1,5 @@
-// The energy of the synthetic truth by a route that shares nothing with the one under test.
+// The energy of the synthetic truth by a route that shares nothing with the one under test
+// (tests/support/closed_form_energy.h).
 // truth.json's energy (and so every energy test that compares with it) comes from
 // BuildLegModel + ComputeTrialEnergetics on SampleSyntheticMotion. Here the same gait
 // (SyntheticGait: the hip path and joint angles as functions of time) is turned into energy
@@ -30,74 +31,12 @@
 #include "gaitkit/geometry/dh_chain.h"
 #include "gaitkit/source_paths.h"
 #include "gaitkit/synth/synthetic_gait.h"
+#include "support/closed_form_energy.h"
 
 namespace gaitkit {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct BodyState {
-  Eigen::Vector3d com_m;
-  Eigen::Matrix3d world_from_segment;
-};
-
-// Every segment's centre of mass and orientation at time t: the trunk on the hip (no pitch
-// in the synthetic gait), each leg segment on the frame of its proximal joint with its centre
-// `com_m` along that frame's x axis (the modified-DH link to the next joint).
-std::vector<BodyState> Bodies(const Subject& subject, const DhChain& chain,
-                              const SyntheticGait& gait, double t) {
-  std::vector<BodyState> out;
-  const Eigen::Vector2d hip = gait.HipAt(t);
-  const Eigen::Vector3d hip3(hip.x(), hip.y(), 0);
-  for (const SegmentSpec& s : subject.segments) {
-    if (s.frame == 0) out.push_back({hip3 + Eigen::Vector3d(s.com_m, 0, 0), Eigen::Matrix3d::Identity()});
-  }
-  for (int leg = 0; leg < SyntheticGait::kNumLegs; ++leg) {
-    const Eigen::Vector3d q = gait.JointAnglesAt(leg, t);
-    const std::vector<Eigen::Isometry3d> frames = ForwardKinematics(chain, Eigen::VectorXd(q));
-    for (const SegmentSpec& s : subject.segments) {
-      if (s.frame == 0) continue;
-      const Eigen::Isometry3d& f = frames[s.frame];
-      out.push_back({hip3 + f * Eigen::Vector3d(s.com_m, 0, 0), f.linear()});
-    }
-  }
-  return out;
-}
-
-struct Energy {
-  double kinetic_j = 0, potential_j = 0;
-};
-
-Energy EnergyAt(const Subject& subject, const DhChain& chain, const SyntheticGait& gait,
-                double t) {
-  constexpr double h = 1e-5;
-  const std::vector<BodyState> now = Bodies(subject, chain, gait, t),
-                               plus = Bodies(subject, chain, gait, t + h),
-                               minus = Bodies(subject, chain, gait, t - h);
-  // The segments in Bodies' order: trunk(s), then each leg's segments.
-  std::vector<const SegmentSpec*> order;
-  for (const SegmentSpec& s : subject.segments) {
-    if (s.frame == 0) order.push_back(&s);
-  }
-  for (int leg = 0; leg < SyntheticGait::kNumLegs; ++leg) {
-    for (const SegmentSpec& s : subject.segments) {
-      if (s.frame != 0) order.push_back(&s);
-    }
-  }
-  Energy e;
-  for (std::size_t i = 0; i < now.size(); ++i) {
-    const SegmentSpec& s = *order[i];
-    const Eigen::Vector3d v = (plus[i].com_m - minus[i].com_m) / (2 * h);
-    // ω from the rotation between t - h and t + h, in the world frame.
-    const Eigen::AngleAxisd turn(plus[i].world_from_segment * minus[i].world_from_segment.transpose());
-    const Eigen::Vector3d omega = turn.axis() * turn.angle() / (2 * h);
-    const Eigen::Matrix3d& r = now[i].world_from_segment;
-    const Eigen::Matrix3d inertia_world = r * s.inertia_kg_m2.asDiagonal() * r.transpose();
-    e.kinetic_j += 0.5 * s.mass_kg * v.squaredNorm() + 0.5 * omega.dot(inertia_world * omega);
-    e.potential_j += s.mass_kg * subject.gravity_m_s2 * now[i].com_m.y();
-  }
-  return e;
-}
 
 class IndependentEnergyTest : public ::testing::TestWithParam<const char*> {};
 
@@ -114,7 +53,7 @@ TEST_P(IndependentEnergyTest, TruthEnergyMatchesClosedFormSegments) {
   ASSERT_GT(frames, 10);
   double kinetic_sum = 0, positive_work = 0, previous_total = 0;
   for (int f = 0; f < frames; ++f) {
-    const Energy e = EnergyAt(loaded.subject, scene.subject.chain, gait, scene.FrameTime(f));
+    const testing::ClosedFormEnergy e = testing::ClosedFormEnergyAt(loaded.subject, scene.subject.chain, gait, scene.FrameTime(f));
     kinetic_sum += e.kinetic_j;
     const double total = e.kinetic_j + e.potential_j;
     if (f > 0) positive_work += std::max(0.0, total - previous_total);

@@ -56,6 +56,15 @@ TrialEnergy ComputeTrialEnergy(const TrialEnergyModel& model, const std::vector<
     out.stride_work_j.push_back(work);
     out.stride_power_w.push_back(MechanicalPowerW(work, w.end_s - w.begin_s));
   }
+  // The mean over strides of one energetics (over the clip without a whole stride).
+  auto mean_power = [&](const TrialEnergetics& e) {
+    if (strides.empty()) return e.MechanicalPowerW();
+    std::vector<double> p;
+    for (const StrideWindow& w : strides)
+      p.push_back(MechanicalPowerW(PositiveWorkJ(e, time_s, w.begin_s, w.end_s),
+                                   w.end_s - w.begin_s));
+    return Mean(p);
+  };
   if (out.stride_power_w.empty()) {
     out.mechanical_power_w = out.energetics.MechanicalPowerW();
     out.mechanical_power_sd_w = kNaN;
@@ -65,6 +74,30 @@ TrialEnergy ComputeTrialEnergy(const TrialEnergyModel& model, const std::vector<
   } else {
     out.mechanical_power_w = Mean(out.stride_power_w);
     out.mechanical_power_sd_w = SampleSD(out.stride_power_w);  // NaN for one stride
+  }
+
+  // The power's sensitivity to the smoother: the neighbouring window's value.
+  const int smallest = model.polynomial_order / 2 + 1;
+  const int alt_m = m > smallest ? m - 1 : m + 1;
+  out.alternative_power_w = out.alternative_cutoff_hz = kNaN;
+  if (alt_m <= max_half_width && 2 * alt_m + 1 > model.polynomial_order) {
+    const SavitzkyGolay alt({alt_m, model.polynomial_order, fps});
+    out.alternative_cutoff_hz = alt.CutoffHz();
+    out.alternative_power_w =
+        mean_power(ComputeTrialEnergetics(model.legs, SmoothMeasuredMotion(kinematics, alt)));
+    const double change = out.alternative_power_w / out.mechanical_power_w - 1;
+    if (std::abs(change) > kPowerSmootherSensitivity) {
+      char w[400];
+      std::snprintf(w, sizeof w,
+                    "the mechanical power depends on the smoother: %.1f mW with its %d-frame "
+                    "window (%.1f Hz), %.1f mW (%+.1f %%) with the %d-frame window (%.1f Hz); "
+                    "the positive work counts every rise of the body's energy, so take it as "
+                    "uncertain by about that much (a higher frame rate narrows it)",
+                    out.mechanical_power_w * 1e3, out.smoother_window, out.smoother_cutoff_hz,
+                    out.alternative_power_w * 1e3, 100 * change, 2 * alt_m + 1,
+                    out.alternative_cutoff_hz);
+      out.warnings.push_back(w);
+    }
   }
   out.contact_time_s = contact_time_s;
   if (contact_time_s > 0) {

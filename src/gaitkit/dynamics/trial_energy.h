@@ -44,8 +44,21 @@ struct TrialEnergy {
   double metabolic_power_w = 0, efficiency_percent = 0;
   double smoother_cutoff_hz = 0;  // the smoother's actual -3 dB point
   int smoother_window = 0;        // samples
+  // The same mechanical power with the next narrower smoothing window (the next wider when
+  // the window is already the narrowest; NaN when the clip holds neither): how much the
+  // smoother's choice moves it. Over kPowerSmootherSensitivity apart, `warnings` says so.
+  double alternative_power_w = 0;
+  double alternative_cutoff_hz = 0;
   std::vector<std::string> warnings;
 };
+
+// The positive work sums every rise of the body's energy between frames, so it depends on
+// the smoother's cutoff: on the dove's moderate walk at 60 fps the 7-frame window (9.6 Hz)
+// gives 7.5 % less than the exact kinematics (the energy's second step harmonic, 10.4 Hz, is
+// cut) and the 5-frame window (14.3 Hz) 2.7 % less plus noise (tests/pipeline/
+// measured_energy_test.cc). Two neighbouring windows more than this far apart say the power is
+// uncertain by about as much: a warning (the gait issue's 5 % for a silent error).
+inline constexpr double kPowerSmootherSensitivity = 0.05;
 
 // `time_s` and `q_rad[leg][frame]` are the fit's frames and joint angles; `hip_m` is the
 // pelvis path per frame with y up from the floor (the gait stage's levelled mean hip,
