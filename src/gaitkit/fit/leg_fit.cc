@@ -474,7 +474,7 @@ LegFitResult CollectResult(const LegFitContext& c, const LegFitUnknowns& u,
   // Which angles each frame's own observations fix (the kept markers and the tags).
   std::vector<std::vector<PoseObservation>> seen(n);
   for (std::size_t i = 0; i < obs.markers.size(); ++i) {
-    if (rejected[i] || !obs.markers[i].confident) continue;
+    if (rejected[i]) continue;
     const MarkerObservation& m = obs.markers[i];
     seen[m.frame].push_back(
         {m.chain_frame, m.offset_m, m.sigma_m > 0 ? m.sigma_m : options.marker_sigma_m, 0.0});

@@ -24,16 +24,7 @@ struct MarkerObservation {
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();    // in that frame's X-Y
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // measured, sagittal frame
   double sigma_m = 0;                                    // 0: the options' marker_sigma_m
-  // At or above the confident level (kConfidentMarker): only such points count toward the
-  // frame's pose being determined (LegFitResult::bridged). A low-confidence point still pulls
-  // on the fit, but a frame that needs it to fix an angle has no redundancy to catch it when
-  // it is wrong (a stress scene's unconfirmed hip 72 mm off bent the knee by 59°).
-  bool confident = true;
 };
-
-// A tracked point's confidence at or above this is one the tracker stands behind: ≥ 99 % of
-// them lie within 2 px of the truth (the tracking contract, issue 12).
-inline constexpr double kConfidentMarker = 0.5;
 
 struct SegmentAngleObservation {
   int frame = 0;

@@ -112,7 +112,6 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       m.chain_frame = spec.frame;
       m.offset_m = spec.offset_m;
       m.position_m = Eigen::Vector2d(sign * r.x_mm, r.y_mm) * kMmToM;
-      m.confident = !(r.confidence < kConfidentMarker);
       obs.markers.push_back(m);
       if (spec.frame <= hip_frame && spec.offset_m.isZero()) own_hip[r.frame] = true;
     }
@@ -132,7 +131,6 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       m.chain_frame = hip_frame;
       m.position_m = Eigen::Vector2d(sign * r.x_mm, r.y_mm) * kMmToM;
       m.sigma_m = kOtherHipSigmaM;
-      m.confident = !(r.confidence < kConfidentMarker);
       obs.markers.push_back(m);
       own_hip[r.frame] = true;
     }
@@ -155,7 +153,6 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       m.position_m = Eigen::Vector2d(sign * r.x_mm, r.y_mm) * kMmToM -
                      Eigen::Rotation2Dd(pitch_rad) * spec.offset_m;
       m.sigma_m = kOtherHipSigmaM;
-      m.confident = !(r.confidence < kConfidentMarker);
       obs.markers.push_back(m);
     }
     out.legs.push_back(FitLeg(model.chain, obs, options));
