@@ -77,10 +77,13 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_00", "near_leg_missed_share", 0.32},  // 0.2078 today
     {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
     {"stress_00", "duty_factor_error", 0.13},  // 0.08238 today
-    {"stress_00", "bridged_visible_share", 0.091},  // 0.06061 today
+    // "bridged" = pose not determined (fit/pose_determination.h): stress_00 now 0, so its
+    // entry is gone; the frames it no longer hides expose one silent wrong angle: an
+    // unconfirmed hip_R (confidence 0.49, 72 mm off) with the knee missing bends the knee 59°.
+    {"stress_00", "knee_ankle_rms_deg", 15},  // 9.52 (h22, one frame)
     {"stress_01", "near_leg_missed_share", 0.54},  // 0.3557 today
     {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
-    {"stress_01", "bridged_visible_share", 0.41},  // 0.2679 today
+    {"stress_01", "bridged_visible_share", 0.17},  // 0.1071 (h22, new meaning)
     {"stress_02", "near_leg_missed_share", 0.11},  // 0.06977 today
     {"stress_02", "stride_frequency_error", 0.11},  // 0.07221 today
     {"stress_02", "duty_factor_error", 0.22},  // 0.1442 today
@@ -93,13 +96,14 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_05", "near_leg_missed_share", 0.17},  // 0.1086 today
     {"stress_06", "near_leg_missed_share", 0.11},  // 0.07085 today
     {"stress_07", "near_leg_missed_share", 0.14},  // 0.09212 today
-    {"stress_07", "bridged_visible_share", 0.3},  // 0.195 today
+    {"stress_07", "bridged_visible_share", 0.29},  // 0.1867 (h22, new meaning)
     {"stress_08", "near_leg_missed_share", 0.22},  // 0.1404 today
-    {"stress_08", "bridged_visible_share", 0.37},  // 0.2411 today
+    {"stress_08", "bridged_visible_share", 0.25},  // 0.1631 (h22, new meaning)
     {"stress_09", "confident_wrong_points", 5},  // 3 today
     {"stress_09", "near_leg_missed_share", 0.39},  // 0.256 today
     {"stress_09", "no_strides", 1},  // 1 today
-    {"stress_09", "bridged_visible_share", 0.24},  // 0.1538 today
+    {"stress_09", "bridged_visible_share", 0.24},  // 0.1538 (h22, new meaning)
+    {"stress_09", "knee_ankle_rms_deg", 3.1},  // 2.06 (h22: frames no longer hidden)
     {"stress_10", "near_leg_missed_share", 0.13},  // 0.08085 today
     {"stress_10", "duty_factor_error", 0.091},  // 0.06025 today
     {"stress_11", "near_leg_missed_share", 0.21},  // 0.1345 today
