@@ -327,6 +327,12 @@ case_video_truncated_header() {
   expect 1 "video.mp4" -- track --subject "$dove" --camera "$sample/camera.yaml" \
     --plane "$sample/plane.yaml" --video "$dir/video.mp4" -o "$out"
 }
+case_video_colour_matches_background() {  # issue 12: a rule covering every colour of the frame
+  sed 's/joint: knee,  size_mm: 6, color: {hue: 30,  hue_tol: 6, sat_min: 120, val_min: 120}/joint: knee,  size_mm: 6, color: {hue: 90,  hue_tol: 90, sat_min: 0, val_min: 0}/' \
+    "$dove" >"$dir/s.yaml"
+  expect 1 "knee_L" "matches the background" "s.yaml" -- track --subject "$dir/s.yaml" \
+    --camera "$sample/camera.yaml" --plane "$sample/plane.yaml" --video "$sample/video.mp4" -o "$out"
+}
 case_video_wrong_subject() {  # item 5: robot.yaml on the dove video: 0 % tracked, exit 0
   expect 1 "no marker" "robot.yaml" -- track --subject "$robot" --camera "$sample/camera.yaml" \
     --plane "$sample/plane.yaml" --video "$sample/video.mp4" -o "$out"

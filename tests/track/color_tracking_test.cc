@@ -147,6 +147,7 @@ void ExpectTargets(const RenderedScene& r) {
   testing::ExpectOnlyHiddenMarkerWarnings(report.warnings, r.dir / "truth_markers.csv");
   const testing::TrackScore s = testing::ScoreTracking(rows, r.dir / "truth_markers.csv");
   testing::PrintScore(r.scene.scene.name, s);
+  testing::PrintGates(report.colour_gates);
   EXPECT_GT(s.whole, 0.5 * rows.size()) << "most markers should be in view";
   EXPECT_GE(s.found, 0.99 * s.whole);
   EXPECT_LT(s.rms_px, 0.3);
@@ -263,9 +264,13 @@ TEST(ColorTrackingTest, TruncatedVideoKeepsWhatWasRead) {
   std::ifstream in(whole, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   std::ofstream(dir / "cut.avi", std::ios::binary) << bytes.substr(0, bytes.size() * 6 / 10);
+  // The subject file's gates as they are for both tracks: gates learned from the video
+  // (colour_gate_learner.h) come from the frames there are, so a cut file learns from fewer.
+  TrackModel model = TrackModelOf(r.scene.subject);
+  model.learn_colour_gates = false;
   TrackReport report;
-  const std::vector<MarkerRow> rows = TrackVideo(
-      TrackModelOf(r.scene.subject), testing::TruthPlane(r.dir), dir / "cut.avi", &report);
+  const std::vector<MarkerRow> rows =
+      TrackVideo(model, testing::TruthPlane(r.dir), dir / "cut.avi", &report);
   EXPECT_EQ(report.frames_expected, 26);
   // 60 % of the bytes hold 15 of the 26 frames (their JPEGs are about the same size); one
   // frame either way for the cut falling inside a frame and the container's overhead.
@@ -293,7 +298,7 @@ TEST(ColorTrackingTest, TruncatedVideoKeepsWhatWasRead) {
   // FFmpeg decodes the JPEG the cut runs through as far as it goes (as the warning says).
   TrackReport whole_report;
   const std::vector<MarkerRow> whole_rows =
-      TrackVideo(TrackModelOf(r.scene.subject), testing::TruthPlane(r.dir), whole, &whole_report);
+      TrackVideo(model, testing::TruthPlane(r.dir), whole, &whole_report);
   ASSERT_GE(whole_rows.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].frame, whole_rows[i].frame);

@@ -19,6 +19,7 @@
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/pipeline/synth_run.h"
 #include "gaitkit/io/trial_tables.h"
+#include "gaitkit/track/colour_gate_learner.h"
 
 namespace gaitkit::testing {
 
@@ -125,6 +126,17 @@ inline void ExpectOnlyHiddenMarkerWarnings(const std::vector<std::string>& warni
                                                    std::string::npos);
     }
     EXPECT_TRUE(explained) << w;
+  }
+}
+
+// The colour gates a track used (nominal → used, frames learned from), for the log.
+inline void PrintGates(const std::vector<LearnedColourGate>& gates) {
+  for (const LearnedColourGate& g : gates) {
+    std::printf("  gate %s: hue %.1f ± %.1f, sat %.0f, val %.0f -> hue %.1f ± %.1f, sat %.0f, "
+                "val %.0f (%s, %d frames)\n",
+                g.marker.c_str(), g.nominal.hue, g.nominal.hue_tol, g.nominal.sat_min,
+                g.nominal.val_min, g.used.hue, g.used.hue_tol, g.used.sat_min, g.used.val_min,
+                g.learned ? "learned" : "not learned", g.frames);
   }
 }
 

@@ -141,8 +141,28 @@ nlohmann::json TrialSummaryJson(const TrialResults& r, const SummarySources& sou
   return s;
 }
 
+namespace {
+nlohmann::json ColourRuleJson(const ColorRule& r) {
+  return {{"hue", r.hue}, {"hue_tol", r.hue_tol}, {"sat_min", r.sat_min}, {"val_min", r.val_min}};
+}
+}  // namespace
+
 nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& report) {
+  // The colour gates the tracker used, per coloured marker (issue 12: learned from the video).
+  nlohmann::json gates = nlohmann::json::array();
+  for (const LearnedColourGate& g : report.colour_gates) {
+    gates.push_back({{"marker", g.marker},
+                     {"nominal", ColourRuleJson(g.nominal)},
+                     {"used", ColourRuleJson(g.used)},
+                     {"learned", g.learned},
+                     {"frames", g.frames},
+                     {"background_share", g.background_share},
+                     {"matches_background", g.matches_background}});
+  }
   return {{"video", video.string()},
+          {"colour_gates", {{"frames_examined", report.colour_learning_frames},
+                            {"hue_shift", report.colour_hue_shift},
+                            {"markers", gates}}},
           {"fps", report.fps},
           {"frames_read", report.frames_read},
           {"frames_expected", report.frames_expected},

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "gaitkit/track/color_marker_tracker.h"
+#include "gaitkit/track/colour_gate_learner.h"
 #include "gaitkit/track/tag_marker_tracker.h"
 #include "gaitkit/track/tag_plane_pose.h"
 #include "gaitkit/util/error.h"
@@ -23,6 +24,71 @@ double PlaneScale(const WalkingPlane& plane) {
   const Eigen::Vector2d centre(plane.camera.width_px / 2.0, plane.camera.height_px / 2.0);
   const Eigen::Vector2d p = plane.PixelToPlane(centre);
   return (plane.PlaneToPixel(p + Eigen::Vector2d(0.01, 0)) - plane.PlaneToPixel(p)).norm() / 0.01;
+}
+
+// The colour learner looks at one frame in every fps / kLearnSampleFps, over the first
+// kLearnSeconds, at most kMaxLearnFrames of them (it stops early once every colour has been
+// seen enough): a second decode of at most that stretch of the video.
+constexpr double kLearnSampleFps = 30;
+constexpr double kLearnSeconds = 3;
+constexpr int kMaxLearnFrames = 60;
+
+std::string ColourText(const SeenColour& c) {
+  return "hue " + FormatSignificant(std::round(c.hue * 10) / 10, 6) + ", saturation " +
+         FormatSignificant(std::round(c.saturation), 6) + ", value " +
+         FormatSignificant(std::round(c.value), 6);
+}
+
+const LearnedColourGate* GateOf(const std::string& marker,
+                                const std::vector<LearnedColourGate>& gates) {
+  for (const LearnedColourGate& g : gates) {
+    if (g.marker == marker) return &g;
+  }
+  return nullptr;
+}
+
+// When the tracker looked with another gate than the subject file's (learned, or shifted by
+// the video's common hue offset), the message says so.
+std::string UsedGateNote(const std::string& marker, const std::vector<LearnedColourGate>& gates) {
+  const LearnedColourGate* g = GateOf(marker, gates);
+  if (!g || (g->used.hue == g->nominal.hue && g->used.hue_tol == g->nominal.hue_tol &&
+             g->used.sat_min == g->nominal.sat_min && g->used.val_min == g->nominal.val_min))
+    return "";
+  return "; and, adjusted to this video, hue " + FormatSignificant(std::round(g->used.hue * 10) / 10, 6) +
+         " ± " + FormatSignificant(std::round(g->used.hue_tol * 10) / 10, 6) + ", saturation >= " +
+         FormatSignificant(std::round(g->used.sat_min), 6) + ", value >= " +
+         FormatSignificant(std::round(g->used.val_min), 6);
+}
+
+// Names the colour that came closest in the frames the learner examined.
+std::string ClosestColourNote(const std::string& marker,
+                              const std::vector<LearnedColourGate>& gates) {
+  const LearnedColourGate* g = GateOf(marker, gates);
+  if (!g) return "";
+  if (!g->closest)
+    return "; no marker-sized coloured blob was seen in the " +
+           std::to_string(g->frames_examined) + " frames examined";
+  const SeenColour& c = *g->closest;
+  return "; the closest colour found was " + ColourText(c) + " (a marker-sized blob at pixel (" +
+         FormatSignificant(std::round(c.pixel_px.x()), 6) + ", " +
+         FormatSignificant(std::round(c.pixel_px.y()), 6) + ") in frame " +
+         std::to_string(c.frame) + ")";
+}
+
+// A colour rule that covers the background: it cannot tell the marker from it.
+std::string BackgroundMessage(const std::filesystem::path& video, const MarkerSpec& m,
+                              const LearnedColourGate& g) {
+  const ColorRule& c = g.nominal;
+  std::string text = video.string() + ": marker '" + m.name + "': its colour rule (hue " +
+                     FormatSignificant(c.hue, 6) + " ± " + FormatSignificant(c.hue_tol, 6) +
+                     ", saturation >= " + FormatSignificant(c.sat_min, 6) + ", value >= " +
+                     FormatSignificant(c.val_min, 6) +
+                     " in OpenCV HSV, hue 0-180) matches the background: " +
+                     FormatSignificant(std::round(1000 * g.background_share) / 10, 6) +
+                     " % of a frame (median of " + std::to_string(g.frames_examined) +
+                     " frames), so the marker cannot be told from it and is not tracked";
+  if (g.background_colour) text += "; the colour found there is " + ColourText(*g.background_colour);
+  return text + ClosestColourNote(m.name, {g});
 }
 
 }  // namespace
@@ -60,6 +126,50 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     }
   }
   const std::vector<MarkerSpec>& markers = model.markers;
+  // Colour gates learned from the video before tracking (colour_gate_learner.h): frames spread
+  // over its start, read by a reader of their own, so tracking then starts at frame 0 with the
+  // learned gates. A marker whose nominal gate covers the background is not tracked at all.
+  std::vector<bool> background_colour(markers.size(), false);
+  if (!colour_markers.empty()) {
+    double diameter_px = 0;
+    for (const MarkerSpec& m : colour_markers)
+      diameter_px = std::max(diameter_px, m.size_m * PlaneScale(plane));
+    ColourGateLearner learner(colour_markers, std::max(diameter_px, 2.0));
+    {
+      FrameReader learning(video);
+      const int every = std::max(1, static_cast<int>(std::lround(report->fps / kLearnSampleFps)));
+      const int last = static_cast<int>(std::lround(kLearnSeconds * report->fps));
+      cv::Mat f;
+      for (int i = 0; model.learn_colour_gates && i < last &&
+                      learner.frames_examined() < kMaxLearnFrames && learning.Read(&f);
+           ++i) {
+        if (i % every != 0) continue;
+        learner.AddFrame(i, f);
+        if (learner.frames_examined() % 5 == 0 && learner.Done()) break;
+      }
+    }
+    report->colour_learning_frames = learner.frames_examined();
+    report->colour_hue_shift = learner.HueShift();
+    report->colour_gates = learner.Gates();
+    std::vector<MarkerSpec> kept_markers;
+    std::vector<int> kept_index;
+    for (std::size_t k = 0; k < colour_markers.size(); ++k) {
+      const LearnedColourGate& g = report->colour_gates[k];
+      if (g.matches_background) {
+        const int i = colour_index[k];
+        background_colour[i] = true;
+        const std::string message = BackgroundMessage(video, colour_markers[k], g);
+        Check(model.lateral_offset_m[i] < 0, message + ": check its color rule in " + model.source);
+        report->warnings.push_back(message + "; it is on the far leg, so it is not tracked");
+        continue;
+      }
+      kept_markers.push_back(colour_markers[k]);
+      kept_markers.back().color = g.used;
+      kept_index.push_back(colour_index[k]);
+    }
+    colour_markers = std::move(kept_markers);
+    colour_index = std::move(kept_index);
+  }
   std::optional<ColorMarkerTracker> colour_tracker;
   if (!colour_markers.empty()) {
     // Neighbouring joint centres on one leg are a link length apart.
@@ -153,7 +263,7 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
   // on the far leg it may sit behind the body throughout (the dove's far hip does), so it is
   // a warning there and its rows stay not visible.
   for (std::size_t i = 0; i < markers.size(); ++i) {
-    if (visible_frames[i] > 0) continue;
+    if (visible_frames[i] > 0 || background_colour[i]) continue;
     if (!markers[i].color) {
       report->warnings.push_back(
           video.string() + ": tag marker '" + markers[i].name + "' (" + markers[i].tag->family +
@@ -166,7 +276,9 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
         std::to_string(report->frames_read) + " frames (looked for hue " +
         FormatSignificant(c.hue, 6) + " ± " + FormatSignificant(c.hue_tol, 6) +
         ", saturation >= " + FormatSignificant(c.sat_min, 6) +
-        ", value >= " + FormatSignificant(c.val_min, 6) + " in OpenCV HSV, hue 0-180)";
+        ", value >= " + FormatSignificant(c.val_min, 6) + " in OpenCV HSV, hue 0-180" +
+        UsedGateNote(markers[i].name, report->colour_gates) + ")" +
+        ClosestColourNote(markers[i].name, report->colour_gates);
     Check(offset[i] < 0, message + ": check its color rule in " + model.source);
     report->warnings.push_back(message + "; it is on the far leg, so perhaps hidden throughout");
   }

@@ -17,6 +17,7 @@
 #include "gaitkit/camera/walking_plane.h"
 #include "gaitkit/geometry/dh_chain.h"
 #include "gaitkit/geometry/marker_set.h"
+#include "gaitkit/track/colour_gate_learner.h"
 #include "gaitkit/track/marker_row.h"
 
 namespace gaitkit {
@@ -28,6 +29,9 @@ struct TrackModel {
   std::vector<double> lateral_offset_m;
   DhChain chain;             // link lengths: neighbouring joint dots are one link apart
   AprilTagOptions apriltag;  // the tag detector's settings
+  // Learn the colour gates from the video (colour_gate_learner.h); false: the subject file's
+  // rules as they are (for comparing two tracks of one clip with the same gates).
+  bool learn_colour_gates = true;
 };
 
 struct TrackReport {
@@ -36,6 +40,11 @@ struct TrackReport {
   double fps = 0;
   double tracked_fraction = 0;  // visible marker-frames ÷ all marker-frames
   std::vector<std::string> warnings;
+  // Per coloured marker, in the subject's order: the gate the tracker used, learned from the
+  // video (colour_gate_learner.h), and the video's common hue offset.
+  std::vector<LearnedColourGate> colour_gates;
+  double colour_hue_shift = 0;
+  int colour_learning_frames = 0;  // frames the learner examined
 };
 
 // Tracks `video` and returns the rows; throws Error (naming the file and what was expected)
