@@ -40,10 +40,9 @@ constexpr double kBoundaryMargin = 2.5;
 constexpr double kTolSigmas = 3, kTolMargin = 1;
 // At most this many pixel hues per colour go into the spread (every k-th, deterministic).
 constexpr std::size_t kMaxPixelSamples = 20000;
-// A colour's floors are lowered only when its dots' median (over their pixels, then over the
-// frames) is below kWeakFactor × the floor (a dim dot: the rim is always weak, the middle
-// not), to 0.8 × that, never below kLowestFloor × the nominal floor.
-constexpr double kWeakFactor = 1.2, kLowestFloor = 0.75;
+// A colour is learned only from unambiguous frames that are at least this share of the frames
+// examined (and at least kMinLearnFrames).
+constexpr double kMinLearnShare = 0.25;
 
 }  // namespace
 
@@ -270,12 +269,13 @@ std::vector<LearnedColourGate> ColourGateLearner::Gates() const {
     const ColorRule& nominal = colours_[c].nominal;
     used[c] = nominal;
     used[c].hue = WrapHue(nominal.hue + shift);
-    if (counts[c] < kMinLearnFrames) continue;
-    std::vector<double> offsets, sats, vals;
+    // Seen in too few frames, or in too small a share of them: a colour found now and then
+    // may be stray blobs (a hidden marker's cell catching the background), not its dots.
+    if (counts[c] < kMinLearnFrames || counts[c] < kMinLearnShare * frames_examined_) continue;
+    std::vector<double> offsets;
     std::size_t pixels = 0;
     for (const Candidate* cand : found[c]) {
       offsets.push_back(HueOffset(cand->hue, nominal.hue));
-      sats.push_back(cand->saturation), vals.push_back(cand->value);
       pixels += cand->hues.size();
     }
     const double centre = WrapHue(nominal.hue + Median(offsets));
@@ -294,16 +294,10 @@ std::vector<LearnedColourGate> ColourGateLearner::Gates() const {
                                 std::min(kTolSigmas * RobustSigma(pixel_offsets) + kTolMargin, room));
     used[c].hue = centre;
     used[c].hue_tol = tol;
-    // The floors stay nominal unless the dots themselves come close to them (dim light, a
-    // washed-out dye): a lower floor admits the background's weaker colours (the rendered
-    // floor's planks reach saturation 106 against the dove's floor of 120).
-    auto floor = [](double nominal_floor, const std::vector<double>& medians) {
-      const double weak = Median(medians);
-      if (weak >= kWeakFactor * nominal_floor) return nominal_floor;
-      return std::max(kLowestFloor * nominal_floor, 0.8 * weak);
-    };
-    used[c].sat_min = floor(nominal.sat_min, sats);
-    used[c].val_min = floor(nominal.val_min, vals);
+    // The saturation and value floors stay the subject file's. Lowering them when the dots
+    // looked dim was tried and tracked the background: on stress_09 (CRF 30) the far hip,
+    // hidden behind the body, was "learned" from 8 frames of floor-plank fragments at hue 19,
+    // its floor dropped to 97, and its gate then matched the floor (points 500 px off).
     learned[c] = true;
   }
 

@@ -11,13 +11,12 @@
 //  2. per colour (the markers sharing one nominal rule), the frames where it is found without
 //     ambiguity: exactly as many blobs as markers of that colour inside its cell (the hues
 //     nearer its shifted nominal than any other colour's, at most kMaxCellHalfWidth away);
-//  3. from at least kMinLearnFrames such frames, the gate: hue centre at the median of the
-//     blobs' core hues, tolerance from the robust spread of their core pixels' hues (never narrower
-//     than the nominal tolerance, never reaching into a neighbouring colour's cell), and the
-//     saturation and value floors kept nominal unless the dots' own medians come within
-//     20 % of them (dim light), then lowered a little (never below 0.75 of nominal, never
-//     raised). Candidates are taken at the nominal floors, so a dot whose colour lies wholly
-//     below them is not learned: the learner moves hues, it does not rescue a wrong floor.
+//  3. from at least kMinLearnFrames such frames (and a quarter of those examined), the gate:
+//     hue centre at the median of the blobs' core hues, tolerance from the robust spread of
+//     their core pixels' hues (never narrower than the nominal tolerance, never reaching into
+//     a neighbouring colour's cell). The saturation and value floors stay the subject file's
+//     (lowering them tracked the background: colour_gate_learner.cc), so a dot whose colour
+//     lies wholly below them is not learned: the learner moves hues, it does not rescue floors.
 // It also measures what a bad colour rule needs to be reported: the share of each frame the
 // nominal gate covers (a rule matching the background everywhere cannot tell the marker from
 // it), and the marker-sized blob whose colour came closest to the rule (for a rule that
