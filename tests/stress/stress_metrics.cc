@@ -74,27 +74,27 @@ struct Shortfall {
   double bound;
 };
 constexpr Shortfall kShortfalls[] = {
-    {"stress_00", "near_leg_missed_share", 0.32},  // 0.2078 today
+    {"stress_00", "near_leg_missed_share", 0.31},  // 0.201 with learned colour gates (0.2078 before)
     {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
     {"stress_00", "duty_factor_error", 0.13},  // 0.08238 today
     {"stress_00", "bridged_visible_share", 0.091},  // 0.06061 today
-    {"stress_01", "near_leg_missed_share", 0.54},  // 0.3557 today
+    {"stress_01", "near_leg_missed_share", 0.49},  // 0.324 with learned colour gates (0.3557 before)
     {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
     {"stress_01", "bridged_visible_share", 0.41},  // 0.2679 today
     {"stress_02", "near_leg_missed_share", 0.11},  // 0.06977 today
     {"stress_02", "stride_frequency_error", 0.11},  // 0.07221 today
     {"stress_02", "duty_factor_error", 0.22},  // 0.1442 today
     {"stress_02", "bridged_visible_share", 0.16},  // 0.1 today
-    {"stress_03", "near_leg_missed_share", 0.089},  // 0.05882 today
+    {"stress_03", "near_leg_missed_share", 0.08},  // 0.053 with learned colour gates (0.05882 before)
     {"stress_03", "stride_frequency_error", 0.025},  // 0.01662 today
     {"stress_03", "duty_factor_error", 0.051},  // 0.03395 today
-    {"stress_04", "near_leg_missed_share", 0.26},  // 0.1717 today
+    {"stress_04", "near_leg_missed_share", 0.25},  // 0.166 with learned colour gates (0.1717 before)
     {"stress_04", "duty_factor_error", 0.039},  // 0.02564 today
     {"stress_05", "near_leg_missed_share", 0.17},  // 0.1086 today
     {"stress_06", "near_leg_missed_share", 0.11},  // 0.07085 today
-    {"stress_07", "near_leg_missed_share", 0.14},  // 0.09212 today
+    {"stress_07", "near_leg_missed_share", 0.13},  // 0.086 with learned colour gates (0.09212 before)
     {"stress_07", "bridged_visible_share", 0.3},  // 0.195 today
-    {"stress_08", "near_leg_missed_share", 0.22},  // 0.1404 today
+    {"stress_08", "near_leg_missed_share", 0.17},  // 0.108 with learned colour gates (0.1404 before)
     {"stress_08", "bridged_visible_share", 0.37},  // 0.2411 today
     {"stress_09", "confident_wrong_points", 5},  // 3 today
     {"stress_09", "near_leg_missed_share", 0.39},  // 0.256 today
