@@ -21,6 +21,7 @@ struct Window {
   double lo_s = 0, hi_s = 0;
   double event_s = 0;
   double stance_sd_m = 0;  // the stance heights' robust SD: the measurement noise
+  double cap_m = 0;        // the window's top: a share of the swing's clearance
 };
 
 struct Shape {
@@ -234,13 +235,22 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     std::vector<double> stance(height_m.begin() + a, height_m.begin() + b + 1);
     const double level = Median(stance);
     const double stance_sd = RobustSigma(stance);
-    if (stance_sd > options.max_stance_sd_fraction * clearance_m) continue;
     const int step = c.touchdown ? -1 : 1;
     const int edge = c.touchdown ? a : b;  // the stance frame next to the swing
+    // This swing's own clearance (its peak above the level), if lower than the foot's: a
+    // foot path that leaves the view or flies off where it was bridged must not stretch the
+    // window over the whole swing, where no power law holds.
+    double peak = 0;
+    for (int j = edge + step; j >= 0 && j < n && !contact[j]; j += step)
+      peak = std::max(peak, height_m[j] - level);
+    const double swing_clearance = std::min(peak, clearance_m);
+    if (!(swing_clearance > 0)) continue;
+    if (stance_sd > options.max_stance_sd_fraction * swing_clearance) continue;
     Window w;
     w.change = static_cast<int>(ci);
     w.sign = step;
-    const double cap = options.window_fraction_of_clearance * clearance_m;
+    const double cap = options.window_fraction_of_clearance * swing_clearance;
+    w.cap_m = cap;
     int swing = 0;
     for (int j = edge + step; j >= 0 && j < n && !contact[j]; j += step) {
       if (height_m[j] - level >= cap) break;
@@ -265,9 +275,12 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     if (by_type[type].empty()) continue;
     const std::vector<Window>& ws = by_type[type];
     double scale_s = dt;
-    for (const Window& w : ws) scale_s = std::max(scale_s, w.hi_s - w.lo_s);
-    const FitResult fit = FitSharedShape(ws, options, dt, scale_s,
-                                         options.window_fraction_of_clearance * clearance_m);
+    std::vector<double> caps;
+    for (const Window& w : ws) {
+      scale_s = std::max(scale_s, w.hi_s - w.lo_s);
+      caps.push_back(w.cap_m);
+    }
+    const FitResult fit = FitSharedShape(ws, options, dt, scale_s, Median(caps));
     if (fit.event_s.size() != by_type[type].size()) continue;
     for (std::size_t i = 0; i < fit.event_s.size(); ++i) {
       out.time_s[by_type[type][i].change] = fit.event_s[i];
