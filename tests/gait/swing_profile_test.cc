@@ -133,17 +133,17 @@ bool IsShortfall(Profile p, double fps, double noise_m) {
   static const Shortfall kShortfalls[] = {
       {Profile::kSin2, 30, kNoiseFreeM},          // 5.6 ms, duty 0.0160
       {Profile::kSliding, 30, kNoiseFreeM},       // 5.6 ms, duty 0.0160
-      {Profile::kSin2, 30, kNoiseM},              // 11.7 ms, duty 0.032
+      {Profile::kSin2, 30, kNoiseM},              // 11.4 ms, duty 0.038
       {Profile::kSin2, 120, kNoiseM},             // 7.1 ms, duty 0.024
-      {Profile::kSin15, 30, kNoiseM},             // 13.3 ms, duty 0.032
+      {Profile::kSin15, 30, kNoiseM},             // 13.3 ms, duty 0.027
       {Profile::kSin15, 60, kNoiseM},             // 6.6 ms, duty 0.017
-      {Profile::kLinearDescent, 30, kNoiseM},     // 17.7 ms, duty 0.026
+      {Profile::kLinearDescent, 30, kNoiseM},     // 17.7 ms, duty 0.025
       {Profile::kLinearDescent, 60, kNoiseM},     // 9.9 ms, duty 0.017
-      {Profile::kLinearDescent, 120, kNoiseM},    // 7.2 ms, duty 0.018
-      {Profile::kToeFirst, 30, kNoiseM},          // 17.2 ms, duty 0.021
+      {Profile::kLinearDescent, 120, kNoiseM},    // 7.6 ms, duty 0.021
+      {Profile::kToeFirst, 30, kNoiseM},          // 17.2 ms, duty 0.022
       {Profile::kToeFirst, 60, kNoiseM},          // 9.6 ms, duty 0.016
-      {Profile::kToeFirst, 120, kNoiseM},         // 7.1 ms, duty 0.018
-      {Profile::kSliding, 30, kNoiseM},           // 11.7 ms, duty 0.032
+      {Profile::kToeFirst, 120, kNoiseM},         // 7.6 ms, duty 0.021
+      {Profile::kSliding, 30, kNoiseM},           // 9.6 ms, duty 0.027
       {Profile::kSliding, 120, kNoiseM},          // 7.8 ms, duty 0.024
   };
   for (const Shortfall& s : kShortfalls) {
