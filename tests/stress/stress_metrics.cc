@@ -75,21 +75,16 @@ struct Shortfall {
 };
 constexpr Shortfall kShortfalls[] = {
     {"stress_00", "near_leg_missed_share", 0.32},  // 0.2078 today
-    {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
-    {"stress_00", "duty_factor_error", 0.13},  // 0.08238 today
+    {"stress_00", "stride_frequency_error", 0.012},  // 0.0078 with the event-shape rule (h24)
     {"stress_00", "bridged_visible_share", 0.091},  // 0.06061 today
     {"stress_01", "near_leg_missed_share", 0.54},  // 0.3557 today
-    {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
+    {"stress_01", "duty_factor_error", 0.035},  // 0.0230 with the event-shape rule (h24)
     {"stress_01", "bridged_visible_share", 0.41},  // 0.2679 today
     {"stress_02", "near_leg_missed_share", 0.11},  // 0.06977 today
-    {"stress_02", "stride_frequency_error", 0.11},  // 0.07221 today
-    {"stress_02", "duty_factor_error", 0.22},  // 0.1442 today
+    {"stress_02", "duty_factor_error", 0.062},  // 0.0413 with the event-shape rule (h24)
     {"stress_02", "bridged_visible_share", 0.16},  // 0.1 today
     {"stress_03", "near_leg_missed_share", 0.089},  // 0.05882 today
-    {"stress_03", "stride_frequency_error", 0.025},  // 0.01662 today
-    {"stress_03", "duty_factor_error", 0.051},  // 0.03395 today
     {"stress_04", "near_leg_missed_share", 0.26},  // 0.1717 today
-    {"stress_04", "duty_factor_error", 0.039},  // 0.02564 today
     {"stress_05", "near_leg_missed_share", 0.17},  // 0.1086 today
     {"stress_06", "near_leg_missed_share", 0.11},  // 0.07085 today
     {"stress_07", "near_leg_missed_share", 0.14},  // 0.09212 today
@@ -101,7 +96,7 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_09", "no_strides", 1},  // 1 today
     {"stress_09", "bridged_visible_share", 0.24},  // 0.1538 today
     {"stress_10", "near_leg_missed_share", 0.13},  // 0.08085 today
-    {"stress_10", "duty_factor_error", 0.091},  // 0.06025 today
+    {"stress_10", "duty_factor_error", 0.04},  // 0.0262 with the event-shape rule (h24)
     {"stress_11", "near_leg_missed_share", 0.21},  // 0.1345 today
     {"stress_11", "velocity_error", 0.038},  // 0.02507 today
 };
