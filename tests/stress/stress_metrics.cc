@@ -98,7 +98,7 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_10", "near_leg_missed_share", 0.13},  // 0.08085 today
     {"stress_10", "duty_factor_error", 0.04},  // 0.0262 with the event-shape rule (h24)
     {"stress_11", "near_leg_missed_share", 0.21},  // 0.1345 today
-    {"stress_11", "velocity_error", 0.038},  // 0.02507 today
+    {"stress_11", "velocity_error", 0.036},  // 0.0240 (h24: the far hip never seen, the cause is in tracking)
 };
 
 const Shortfall* FindShortfall(const std::string& scene, const std::string& metric) {
