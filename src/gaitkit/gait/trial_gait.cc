@@ -38,8 +38,7 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
       t.observed.assign(n, false);
       for (const MarkerRow& r : *rows) {
         if (r.marker != distal || !r.visible || r.frame < 0 || r.frame >= n) continue;
-        // The fit's sagittal frame is the plane's, mirrored in X for a right-to-left walk.
-        const Eigen::Vector2d seen((fit.right_to_left ? -r.x_mm : r.x_mm) * 1e-3, r.y_mm * 1e-3);
+        const Eigen::Vector2d seen(r.x_mm * 1e-3, r.y_mm * 1e-3);
         const bool fitted_near = static_cast<int>(leg.foot_m.size()) != n ||
                                  !seen.allFinite() || (leg.foot_m[r.frame] - seen).norm() <= near_m;
         if (fitted_near) t.observed[r.frame] = true;
