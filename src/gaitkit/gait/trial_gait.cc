@@ -22,26 +22,13 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
     if (rows) {
       std::string distal;
       int distal_frame = -1;
-      const MarkerSpec* spec = nullptr;
       for (const MarkerSpec& m : markers) {
-        if (m.leg == leg.leg && m.frame > distal_frame)
-          distal_frame = m.frame, distal = m.name, spec = &m;
+        if (m.leg == leg.leg && m.frame > distal_frame) distal_frame = m.frame, distal = m.name;
       }
-      // A frame counts as observed when the foot marker was seen there and the fitted foot
-      // lies near it: within the marker's offset from the chain end plus two marker sizes
-      // (10 mm for a marker of unknown size). Where the fit put the foot elsewhere (stress_09:
-      // a wrong hip detection pulled the chain's foot 25 mm under the floor and 60 mm away
-      // from its seen marker), the path there is the fit's guess, not an observation, and it
-      // made the floor line look 23 mm too high.
-      const double near_m =
-          spec ? spec->offset_m.norm() + (spec->size_m > 0 ? 2 * spec->size_m : 0.01) : 0.01;
       t.observed.assign(n, false);
       for (const MarkerRow& r : *rows) {
-        if (r.marker != distal || !r.visible || r.frame < 0 || r.frame >= n) continue;
-        const Eigen::Vector2d seen(r.x_mm * 1e-3, r.y_mm * 1e-3);
-        const bool fitted_near = static_cast<int>(leg.foot_m.size()) != n ||
-                                 !seen.allFinite() || (leg.foot_m[r.frame] - seen).norm() <= near_m;
-        if (fitted_near) t.observed[r.frame] = true;
+        if (r.marker == distal && r.visible && r.frame >= 0 && r.frame < n)
+          t.observed[r.frame] = true;
       }
     }
     in.legs.push_back(std::move(t));
