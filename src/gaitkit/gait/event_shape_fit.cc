@@ -245,11 +245,13 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
       peak = std::max(peak, height_m[j] - level);
     const double swing_clearance = std::min(peak, clearance_m);
     if (!(swing_clearance > 0)) continue;
-    if (stance_sd > options.max_stance_sd_fraction * swing_clearance) continue;
+    if (stance_sd > options.max_stance_sd_fraction * clearance_m) continue;
     Window w;
     w.change = static_cast<int>(ci);
     w.sign = step;
-    const double cap = options.window_fraction_of_clearance * swing_clearance;
+    // Half the foot's clearance, but never past 80 % of this swing's own peak (so the window
+    // stops before the apex even where the clearance overstates this swing).
+    const double cap = std::min(options.window_fraction_of_clearance * clearance_m, 0.8 * peak);
     w.cap_m = cap;
     int swing = 0;
     for (int j = edge + step; j >= 0 && j < n && !contact[j]; j += step) {
