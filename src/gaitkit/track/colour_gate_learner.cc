@@ -82,44 +82,56 @@ void ColourGateLearner::AddFrame(int frame, const cv::Mat& bgr) {
   cv::Mat hsv;
   cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
   ++frames_examined_;
-  const double pixels = static_cast<double>(hsv.total());
 
-  // Each nominal gate's share of the frame (and the colour it covers when that is large).
-  for (std::size_t i = 0; i < markers_.size(); ++i) {
-    const ColorRule& r = *markers_[i].color;
+  // Each nominal gate's share of the frame (and the colour it covers when that is large), once
+  // per colour, on every 4th pixel of every 4th row: a share and a mean colour need no more
+  // (a 720p frame still gives 57 600 samples), and it keeps this pass a small part of `track`.
+  constexpr int kSampleStep = 4;
+  cv::Mat sampled;
+  cv::resize(hsv, sampled, cv::Size((hsv.cols + kSampleStep - 1) / kSampleStep,
+                                    (hsv.rows + kSampleStep - 1) / kSampleStep),
+             0, 0, cv::INTER_NEAREST);
+  const double samples = static_cast<double>(sampled.total());
+  std::vector<double> colour_share(colours_.size());
+  std::vector<SeenColour> colour_seen(colours_.size());
+  for (std::size_t c = 0; c < colours_.size(); ++c) {
+    const ColorRule& r = colours_[c].nominal;
     const double lo = r.hue - r.hue_tol, hi = r.hue + r.hue_tol;
     cv::Mat mask, wrapped;
-    cv::inRange(hsv, cv::Scalar(std::max(0.0, lo), r.sat_min, r.val_min),
+    cv::inRange(sampled, cv::Scalar(std::max(0.0, lo), r.sat_min, r.val_min),
                 cv::Scalar(std::min(180.0, hi), 255, 255), mask);
     if (lo < 0 || hi > 180) {
-      cv::inRange(hsv, cv::Scalar(lo < 0 ? lo + 180 : 0, r.sat_min, r.val_min),
+      cv::inRange(sampled, cv::Scalar(lo < 0 ? lo + 180 : 0, r.sat_min, r.val_min),
                   cv::Scalar(lo < 0 ? 180 : hi - 180, 255, 255), wrapped);
       mask |= wrapped;
     }
-    const double share = cv::countNonZero(mask) / pixels;
-    gate_share_[i].push_back(share);
-    SeenColour seen;
+    const double share = cv::countNonZero(mask) / samples;
+    colour_share[c] = share;
+    SeenColour& seen = colour_seen[c];
     seen.frame = frame;
     if (share >= 0.01) {
       // The mean colour inside the gate: hue as a circular mean.
-      double c = 0, s = 0, sat = 0, val = 0, n = 0, sx = 0, sy = 0;
-      for (int y = 0; y < hsv.rows; y += 2) {
+      double cs = 0, sn = 0, sat = 0, val = 0, n = 0, sx = 0, sy = 0;
+      for (int y = 0; y < sampled.rows; ++y) {
         const unsigned char* m = mask.ptr<unsigned char>(y);
-        const cv::Vec3b* p = hsv.ptr<cv::Vec3b>(y);
-        for (int x = 0; x < hsv.cols; x += 2) {
+        const cv::Vec3b* px = sampled.ptr<cv::Vec3b>(y);
+        for (int x = 0; x < sampled.cols; ++x) {
           if (!m[x]) continue;
-          const double a = p[x][0] * std::numbers::pi / 90;
-          c += std::cos(a), s += std::sin(a), sat += p[x][1], val += p[x][2], ++n;
-          sx += x, sy += y;
+          const double angle = px[x][0] * std::numbers::pi / 90;
+          cs += std::cos(angle), sn += std::sin(angle), sat += px[x][1], val += px[x][2], ++n;
+          sx += x * kSampleStep, sy += y * kSampleStep;
         }
       }
       if (n > 0) {
-        seen.hue = WrapHue(std::atan2(s, c) * 90 / std::numbers::pi);
+        seen.hue = WrapHue(std::atan2(sn, cs) * 90 / std::numbers::pi);
         seen.saturation = sat / n, seen.value = val / n;
         seen.pixel_px = Eigen::Vector2d(sx / n, sy / n);
       }
     }
-    gate_colour_[i].push_back(seen);
+  }
+  for (std::size_t i = 0; i < markers_.size(); ++i) {
+    gate_share_[i].push_back(colour_share[colour_of_[i]]);
+    gate_colour_[i].push_back(colour_seen[colour_of_[i]]);
   }
 
   // Whole, marker-sized blobs of any colour.

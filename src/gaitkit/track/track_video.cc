@@ -28,10 +28,13 @@ double PlaneScale(const WalkingPlane& plane) {
 
 // The colour learner looks at one frame in every fps / kLearnSampleFps, over the first
 // kLearnSeconds, at most kMaxLearnFrames of them (it stops early once every colour has been
-// seen enough): a second decode of at most that stretch of the video.
+// seen enough): a second decode of at most that stretch of the video. At most 20 frames,
+// spread evenly over the stretch (or over the whole clip when it is shorter): 60 frames at
+// 30/s made the learning pass a third of `track` on a 10 s 720p clip (bench/speed.sh), while
+// a short clip still gets as many frames to learn from as a long one.
 constexpr double kLearnSampleFps = 30;
 constexpr double kLearnSeconds = 3;
-constexpr int kMaxLearnFrames = 60;
+constexpr int kMaxLearnFrames = 20;
 
 std::string ColourText(const SeenColour& c) {
   return "hue " + FormatSignificant(std::round(c.hue * 10) / 10, 6) + ", saturation " +
@@ -135,12 +138,14 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     for (const MarkerSpec& m : colour_markers)
       diameter_px = std::max(diameter_px, m.size_m * PlaneScale(plane));
     ColourGateLearner learner(colour_markers, std::max(diameter_px, 2.0));
-    {
+    if (model.learn_colour_gates) {
       FrameReader learning(video);
-      const int every = std::max(1, static_cast<int>(std::lround(report->fps / kLearnSampleFps)));
       const int last = static_cast<int>(std::lround(kLearnSeconds * report->fps));
+      const int span = report->frames_expected > 0 ? std::min(last, report->frames_expected) : last;
+      const int every = std::max({1, static_cast<int>(std::lround(report->fps / kLearnSampleFps)),
+                                  span / kMaxLearnFrames});
       cv::Mat f;
-      for (int i = 0; model.learn_colour_gates && i < last &&
+      for (int i = 0; i < last &&
                       learner.frames_examined() < kMaxLearnFrames && learning.Read(&f);
            ++i) {
         if (i % every != 0) continue;
