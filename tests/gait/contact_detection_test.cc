@@ -32,11 +32,9 @@ std::pair<std::vector<double>, std::vector<Eigen::Vector2d>> ElevatedFootPath() 
   return {t, foot};
 }
 
-// With the refinement (event_shape_fit.h): within the target, half a frame + 3 ms
-// (5.5 ms at 200 Hz). The two-term shape fitted up to half of this 0.12 m clearance cannot
-// follow the sin² arc's bend exactly, and with every stride at the same sub-frame phase the
-// exponent trades against a common shift of the events (today 3.9 ms; the old √h rule, built
-// for sin², had 0.04 ms here and missed the other profiles by up to 24 ms).
+// With the refinement, √height extrapolated to zero from the first two frames clear of the
+// stance level: on the sin² arc at 200 Hz its bias is hand-worked at 0.04 ms (√h = √c·sin(πs)
+// is slightly concave); 0.5 ms allows for it.
 // The fixed thresholds alone (no scaling to the trial: with it, the last frame's slow
 // approach at the clip's end also counts as down; swing_profile_test.cc covers the scaling).
 ContactOptions FixedThresholds() {
@@ -51,9 +49,8 @@ TEST(ContactDetectionTest, LearnsAnElevatedFloorLine) {
   EXPECT_NEAR(events.floor_y_m, 0.2, 1e-9);
   ASSERT_EQ(events.liftoff_s.size(), 3u);
   ASSERT_EQ(events.touchdown_s.size(), 2u);
-  const double tolerance_s = 0.5 / 200 + 3e-3;
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(events.liftoff_s[i], i + 0.6, tolerance_s);
-  for (int i = 0; i < 2; ++i) EXPECT_NEAR(events.touchdown_s[i], i + 1.0, tolerance_s);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(events.liftoff_s[i], i + 0.6, 0.5e-3);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(events.touchdown_s[i], i + 1.0, 0.5e-3);
   EXPECT_TRUE(events.contact[10]);
   EXPECT_FALSE(events.contact[150]);  // 0.75 s: mid-swing
 }

@@ -3,13 +3,59 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gaitkit/gait/event_shape_fit.h"
 #include "gaitkit/gait/phase_merge.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/stats.h"
 
 namespace gaitkit {
 
+namespace {
+
+// ...then refined where the height leaves (or rejoins) the stance's own level. (The power-law
+// and half-sine rule tried for issue 12 moved the real ostrich's events by 90-130 ms against
+// its force plates, so this rule stays until one passes both.) A foot whose
+// velocity is continuous leaves the floor with h ≈ ½·a·τ², so √h grows linearly with the time
+// τ since the event: the line through √h at the first two frames clear of the stance level,
+// extended back to zero, gives the event. The stance level is the median height over the
+// stance, its noise the MAD; a result outside the frames around the change keeps the
+// threshold's time.
+double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& foot_m,
+                   const std::vector<bool>& contact, int k, const ContactOptions& options,
+                   double coarse_t) {
+  const int n = static_cast<int>(time_s.size());
+  const bool touchdown = contact[k];
+  // The stance run next to the change, and the direction from it into the swing.
+  int a = touchdown ? k : k - 1, b = a;
+  while (a > 0 && contact[a - 1]) --a;
+  while (b + 1 < n && contact[b + 1]) ++b;
+  if (b - a + 1 < 3) return coarse_t;
+  std::vector<double> y;
+  for (int j = a; j <= b; ++j) y.push_back(foot_m[j].y());
+  const double level = UpperMedian(y);
+  for (double& v : y) v = std::abs(v - level);
+  const double gate = std::max(4 * 1.4826 * UpperMedian(y), options.refine_min_height_m);
+  const int step = touchdown ? -1 : 1;
+  // Walk from mid-stance out to the first frame clear of the level.
+  int j1 = (a + b) / 2;
+  while (j1 >= 0 && j1 < n && foot_m[j1].y() - level <= gate) j1 += step;
+  const int j2 = j1 + step, j0 = j1 - step;
+  if (j2 < 0 || j2 >= n || j0 < 0 || j0 >= n) return coarse_t;
+  const double h1 = foot_m[j1].y() - level, h2 = foot_m[j2].y() - level;
+  if (!(h2 > h1)) return coarse_t;
+  const double r1 = std::sqrt(h1), r2 = std::sqrt(h2);
+  const double t = time_s[j1] - r1 * (time_s[j2] - time_s[j1]) / (r2 - r1);
+  // The event lies between the first frame clear of the level and the frame beyond the last
+  // one on it (that one may be in the air, below the gate), give or take the extrapolation's
+  // bias on a concave √h (half a frame).
+  const int jb = std::clamp(j0 - step, 0, n - 1);
+  const double half = 0.5 * std::abs(time_s[j1] - time_s[j0]);
+  const double lo = std::min(time_s[jb], time_s[j1]) - (touchdown ? 0 : half);
+  const double hi = std::max(time_s[jb], time_s[j1]) + (touchdown ? half : 0);
+  if (t < lo || t > hi) return coarse_t;
+  return t;
+}
+
+}  // namespace
 
 void ContactOptions::Check() const {
   gaitkit::Check(height_on_m > 0 && height_off_m >= height_on_m && speed_on_m_s > 0 &&
@@ -74,29 +120,17 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
   out.merged_same_footprint = MergeSameFootprint(&out.contact, foot_m, options.same_footprint_m);
   // Events between frames: where the speed crosses its threshold (on for a touchdown, off for
   // a lift-off), linearly interpolated between the two frames around the change...
-  std::vector<ContactChange> changes;
   for (int k = 1; k < n; ++k) {
     if (out.contact[k] == out.contact[k - 1]) continue;
     const double threshold = out.contact[k] ? used.speed_on_m_s : used.speed_off_m_s;
     const double v0 = speed(k - 1), v1 = speed(k);
     double w = 0.5;
     if (std::abs(v1 - v0) > 1e-12) w = std::clamp((threshold - v0) / (v1 - v0), 0.0, 1.0);
-    changes.push_back({k, static_cast<bool>(out.contact[k]),
-                       time_s[k - 1] + w * (time_s[k] - time_s[k - 1])});
-  }
-  // ...then timed from the shape of the height near the ground, learned from the trial's own
-  // events (event_shape_fit.h), where the foot stands on a flat footprint.
-  EventShapeResult shaped;
-  if (options.refine_events) {
-    std::vector<double> y;
-    for (const Eigen::Vector2d& p : foot_m) y.push_back(p.y());
-    shaped = FitEventShapes(time_s, y, out.contact, changes, excursion_m, EventShapeOptions{});
-  }
-  for (std::size_t i = 0; i < changes.size(); ++i) {
-    const bool refined = options.refine_events && shaped.refined[i];
-    const double t = refined ? shaped.time_s[i] : changes[i].coarse_s;
-    (changes[i].touchdown ? out.touchdown_s : out.liftoff_s).push_back(t);
-    (changes[i].touchdown ? out.touchdown_refined : out.liftoff_refined).push_back(refined);
+    double t = time_s[k - 1] + w * (time_s[k] - time_s[k - 1]);
+    const double coarse = t;
+    if (options.refine_events) t = RefineEvent(time_s, foot_m, out.contact, k, used, t);
+    (out.contact[k] ? out.touchdown_s : out.liftoff_s).push_back(t);
+    (out.contact[k] ? out.touchdown_refined : out.liftoff_refined).push_back(t != coarse);
   }
   return out;
 }

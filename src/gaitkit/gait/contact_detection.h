@@ -4,10 +4,12 @@
 // down when it is near the floor line and nearly still. The floor line is learned from the
 // stance minima (a low percentile of the foot's height), so a foot point that never touches
 // the floor itself (an ostrich's mtp joint rides 0.2 m up on long toes) still works. Both
-// thresholds have hysteresis, phases shorter than a minimum are merged away, and event times
-// are interpolated between frames where the speed crosses its threshold, then timed from the
-// shape of the foot's height near the ground, learned from the trial's own events
-// (event_shape_fit.h; one rule for every swing profile).
+// thresholds have hysteresis, phases shorter than a minimum are dropped, and event times are
+// interpolated between frames where the speed crosses its threshold, then refined to where
+// the foot's height leaves (or rejoins) its stance level: √height extrapolated to zero from
+// the first two frames clear of it (a foot leaves the floor with continuous velocity, so its
+// height grows as the square of the time since lift-off). The speed threshold alone is
+// crossed late when the foot starts slowly (8 ms at the dove's lift-off at 60 fps).
 
 #include <Eigen/Core>
 #include <vector>
@@ -31,9 +33,9 @@ struct ContactOptions {
   double speed_fraction_of_walk = 0.1;  // speed_on ≥ this × walking speed, speed_off ≥ 2 ×
   double height_fraction_of_excursion = 0.1;  // height_on ≥ this × excursion, off ≥ 2 ×
   double floor_percentile = 0.1;
-  // Time each event from the trial's own touchdown/lift-off shape (event_shape_fit.h).
+  // Refine each event to where the height leaves the stance's level (contact_detection.cc),
+  // counting a frame as clear of that level above max(4 × its noise, this).
   bool refine_events = true;
-  // Used by the old √height rule; still read from subject files, no longer used.
   double refine_min_height_m = 0.2e-3;
   void Check() const;
 };
@@ -46,8 +48,9 @@ struct ContactEvents {
   std::vector<bool> contact;        // per frame
   std::vector<double> touchdown_s;  // sub-frame times
   std::vector<double> liftoff_s;
-  // How each event was timed: true where the shape fit placed it, false where the speed
-  // threshold's crossing stands (the stance was too short or not planted on a footprint).
+  // How each event was timed: true where the height refinement placed it, false where the
+  // speed threshold's crossing stands (the refinement had too short a stance or its result
+  // fell outside the frames around the change).
   std::vector<bool> touchdown_refined, liftoff_refined;
 };
 
