@@ -207,7 +207,9 @@ void StagedFolder::WriteInBackground(const std::string& name, std::function<void
   });
 }
 
-double StagedFolder::Await(const std::string& name) {
+double StagedFolder::Await(const std::string& name_ref) {
+  // A copy: `name_ref` may be the key of the node erased below (Publish passes one).
+  const std::string name = name_ref;
   if (const auto done = background_seconds_.find(name); done != background_seconds_.end())
     return done->second;
   const auto running = background_.find(name);
