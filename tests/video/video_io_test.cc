@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <utility>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "camera/temp_dir.h"
@@ -68,6 +70,28 @@ TEST(VideoIo, WrittenFramesReadBackInOrderAndClose) {
     EXPECT_LT(cv::mean(diff)[0], 3.0) << "frame " << k;
   }
   EXPECT_EQ(k, kFrames);
+  fs::remove_all(dir);
+}
+
+// The reader recycles a frame's buffer only once every copy of it is gone: frames the
+// consumer keeps (every 5th here, as the learning stretch and the overlay cache keep frames)
+// still show their own bar after 40 more decodes. (That released buffers do come back is not
+// checked here: malloc often hands a freed buffer's address out again anyway.)
+TEST(VideoIo, KeptFramesAreNeverOverwrittenAndReleasedOnesAreReused) {
+  const fs::path dir = TempDir(), file = dir / "clip.mp4";
+  {
+    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
+    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
+    writer.Close();
+  }
+  gaitkit::FrameReader reader(file, 3);
+  std::vector<std::pair<int, cv::Mat>> kept;
+  cv::Mat frame;
+  for (int k = 0; reader.Read(&frame); ++k) {
+    if (k % 5 == 0) kept.emplace_back(k, frame);
+  }
+  ASSERT_EQ(kept.size(), static_cast<std::size_t>(kFrames / 5));
+  for (const auto& [k, image] : kept) EXPECT_NEAR(BarLeft(image), 6 * k, 1) << "kept frame " << k;
   fs::remove_all(dir);
 }
 

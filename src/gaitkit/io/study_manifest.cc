@@ -160,7 +160,7 @@ StudyManifest ReadStudyManifest(const fs::path& path) {
     t.plane = file("plane", false);
     const fs::path plane_image = file("plane_image", false);
     // The column to blame for a missing camera / plane: the first the header has.
-    auto present = [&](const char* a, const char* b) -> std::string {
+    auto present = [&](const std::string& a, const std::string& b) -> std::string {
       if (column.count(a)) return a;
       if (column.count(b)) return b;
       return column.count("video") ? "video" : "markers";
@@ -182,22 +182,21 @@ StudyManifest ReadStudyManifest(const fs::path& path) {
     }
     const bool has_camera = !camera_cell.empty() || !images_cell.empty();
     const bool has_plane = !plane_cell.empty() || !plane_image_cell.empty();
+    // A video needs both calibrations, each as its file or as the board images to make it from.
+    auto require = [&](const std::string& file_column, const std::string& images_column,
+                       const std::string& file_name, const std::string& images) {
+      fail(present(file_column, images_column),
+           column.count(file_column) || column.count(images_column)
+               ? "empty; a video needs " + file_name + " (" + file_column + ") or " + images + " (" +
+                     images_column + ")"
+               : "a video needs camera.yaml and plane.yaml, but the manifest has no '" +
+                     file_column + "' or '" + images_column + "' column");
+    };
     if (!cell("video").empty()) {
-      if (!has_camera) {
-        fail(present("camera", "calibration_images"),
-             column.count("camera") || column.count("calibration_images")
-                 ? "empty; a video needs camera.yaml (camera) or board views "
-                   "(calibration_images)"
-                 : "a video needs camera.yaml and plane.yaml, but the manifest has no 'camera' "
-                   "or 'calibration_images' column");
-      }
+      if (!has_camera) require("camera", "calibration_images", "camera.yaml", "board views");
       if (!has_plane) {
-        fail(present("plane", "plane_image"),
-             column.count("plane") || column.count("plane_image")
-                 ? "empty; a video needs plane.yaml (plane) or an image of the board on the "
-                   "walking plane (plane_image)"
-                 : "a video needs camera.yaml and plane.yaml, but the manifest has no 'plane' "
-                   "or 'plane_image' column");
+        require("plane", "plane_image", "plane.yaml",
+                "an image of the board on the walking plane");
       }
     } else if (has_camera != has_plane) {
       fail(has_camera ? present("plane", "plane_image") : present("camera", "calibration_images"),

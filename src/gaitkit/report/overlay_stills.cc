@@ -60,7 +60,9 @@ std::vector<OverlayStill> OverlayStills(const TrialFolder& t) {
     still.frame = leg.frame[best];
     still.time_s = leg.time_s[best];
   }
-  cv::VideoCapture video(t.overlay.string());
+  // FFmpeg only, as in video/frame_reader.cc: a file FFmpeg refuses must not fall through to
+  // the camera backends (gPhoto2's USB probing leaks).
+  cv::VideoCapture video(t.overlay.string(), cv::CAP_FFMPEG);
   Check(video.isOpened(), t.overlay.string() + ": cannot be opened as a video");
   const int last = std::max({stills[0].frame, stills[1].frame, stills[2].frame});
   cv::Mat image;

@@ -182,7 +182,7 @@ void CheckVideoFrames(const std::filesystem::path& file, int frames_expected,
   // finished) and a decodable first frame: a full disk or a killed encoder leaves a file that
   // does not open, or indexes fewer frames. Decoding every frame again would cost as much as
   // the tracking's decode (issue 14), for no more certainty.
-  cv::VideoCapture capture(file.string());
+  cv::VideoCapture capture(file.string(), cv::CAP_FFMPEG);  // no camera backends, as in FrameReader
   int frames = 0;
   if (capture.isOpened()) {
     cv::Mat first;

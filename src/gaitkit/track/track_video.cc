@@ -1,6 +1,7 @@
 #include "gaitkit/track/track_video.h"
 
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <opencv2/videoio.hpp>
@@ -28,13 +29,17 @@ double PlaneScale(const WalkingPlane& plane) {
 
 // The colour learner looks at one frame in every fps / kLearnSampleFps, over the first
 // kLearnSeconds, at most kMaxLearnFrames of them (it stops early once every colour has been
-// seen enough): a second decode of at most that stretch of the video. At most 20 frames,
-// spread evenly over the stretch (or over the whole clip when it is shorter): 60 frames at
-// 30/s made the learning pass a third of `track` on a 10 s 720p clip (bench/speed.sh), while
-// a short clip still gets as many frames to learn from as a long one.
+// seen enough). At most 20 frames, spread evenly over the stretch (or over the whole clip when
+// it is shorter): 60 frames at 30/s made the learning pass a third of `track` on a 10 s 720p
+// clip (bench/speed.sh), while a short clip still gets as many frames to learn from as a long
+// one. The stretch is decoded once: its frames are held until the gates are known and then
+// tracked, so it is capped at kLearnHeldBytes of frames (1280x720: 145 frames, 2.4 s at 60 fps;
+// 1920x1080: 64 frames; 640x480: 436 frames, all 3 s up to 145 fps). A second decode of the stretch instead
+// cost 1-1.4 s of 4.8-5.4 s on the 10 s 720p clip.
 constexpr double kLearnSampleFps = 30;
 constexpr double kLearnSeconds = 3;
 constexpr int kMaxLearnFrames = 20;
+constexpr double kLearnHeldBytes = 384.0 * 1024 * 1024;
 
 std::string ColourText(const SeenColour& c) {
   return "hue " + FormatSignificant(std::round(c.hue * 10) / 10, 6) + ", saturation " +
@@ -130,24 +135,26 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
   }
   const std::vector<MarkerSpec>& markers = model.markers;
   // Colour gates learned from the video before tracking (colour_gate_learner.h): frames spread
-  // over its start, read by a reader of their own, so tracking then starts at frame 0 with the
-  // learned gates. A marker whose nominal gate covers the background is not tracked at all.
+  // over its start, held as they are read, so tracking then starts at frame 0 with the learned
+  // gates. A marker whose nominal gate covers the background is not tracked at all.
   std::vector<bool> background_colour(markers.size(), false);
+  std::deque<cv::Mat> held;  // the frames read for learning, tracked first
   if (!colour_markers.empty()) {
     double diameter_px = 0;
     for (const MarkerSpec& m : colour_markers)
       diameter_px = std::max(diameter_px, m.size_m * PlaneScale(plane));
     ColourGateLearner learner(colour_markers, std::max(diameter_px, 2.0));
     if (model.learn_colour_gates) {
-      FrameReader learning(video);
-      const int last = static_cast<int>(std::lround(kLearnSeconds * report->fps));
+      const double frame_bytes = 3.0 * width * height;
+      const int last = std::max(1, std::min(static_cast<int>(std::lround(kLearnSeconds * report->fps)),
+                                            static_cast<int>(kLearnHeldBytes / frame_bytes)));
       const int span = report->frames_expected > 0 ? std::min(last, report->frames_expected) : last;
       const int every = std::max({1, static_cast<int>(std::lround(report->fps / kLearnSampleFps)),
                                   span / kMaxLearnFrames});
       cv::Mat f;
-      for (int i = 0; i < last &&
-                      learner.frames_examined() < kMaxLearnFrames && learning.Read(&f);
+      for (int i = 0; i < last && learner.frames_examined() < kMaxLearnFrames && capture.Read(&f);
            ++i) {
+        held.push_back(f);
         if (i % every != 0) continue;
         learner.AddFrame(i, f);
         if (learner.frames_examined() % 5 == 0 && learner.Done()) break;
@@ -213,7 +220,12 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
   std::vector<int> visible_frames(markers.size(), 0);
   cv::Mat frame;
   for (int f = 0;; ++f) {
-    if (!capture.Read(&frame)) break;  // the end, or a frame that failed to decode
+    if (!held.empty()) {
+      frame = std::move(held.front());
+      held.pop_front();
+    } else if (!capture.Read(&frame)) {
+      break;  // the end, or a frame that failed to decode
+    }
     std::vector<MarkerRow> frame_rows;
     for (const MarkerSpec& m : markers) {
       frame_rows.push_back(
