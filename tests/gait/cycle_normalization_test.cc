@@ -64,6 +64,48 @@ TEST(CycleNormalizationTest, NoStridesAndMissingAngles) {
   EXPECT_THROW(NormaliseCycles(in, a), Error);
 }
 
+// Bridging is per angle: with the ankle (θ4) bridged in every frame of the first third of the
+// clip and the knee seen throughout, the knee's curve keeps every sample of every stride
+// (equal to the all-observed curve), while the ankle's mean at a sample leaves out exactly the
+// strides whose nearest frame there was bridged (NaN where all of them were).
+TEST(CycleNormalizationTest, BridgedAnkleLeavesTheKneeCurveWhole) {
+  const WalkSpec w;
+  GaitInput in = BuildWalk(w);
+  const GaitAnalysis a = AnalyseGait(in, GaitOptions{});
+  const std::vector<CycleCurves> whole = NormaliseCycles(in, a);
+  const std::size_t n = in.time_s.size();
+  const double t0 = in.time_s.front(), dt = in.time_s[1] - in.time_s[0];
+  const std::size_t hidden_until = n / 3;
+  in.legs[0].angles_observed.assign(n, {true, true, true});
+  for (std::size_t k = 0; k < hidden_until; ++k) in.legs[0].angles_observed[k][2] = false;
+  const std::vector<CycleCurves> part = NormaliseCycles(in, a);
+  ASSERT_EQ(part[0].strides, whole[0].strides);
+  int ankle_samples_left_out = 0;
+  for (int i = 0; i < kCycleSamples; ++i) {
+    EXPECT_EQ(part[0].mean_rad[0][i], whole[0].mean_rad[0][i]) << i;
+    EXPECT_EQ(part[0].mean_rad[1][i], whole[0].mean_rad[1][i]) << i;
+    // The ankle: the mean of the strides whose sample lands on a seen frame, by hand.
+    double sum = 0;
+    int count = 0;
+    for (const Stride& s : a.strides) {
+      if (s.leg != 0) continue;
+      const double t = s.touchdown_s + s.duration_s * i / (kCycleSamples - 1);
+      if (static_cast<std::size_t>(std::lround((t - t0) / dt)) < hidden_until) {
+        ++ankle_samples_left_out;
+        continue;
+      }
+      sum += InterpolateFrames(in.time_s, in.legs[0].q_rad, t)[2];
+      ++count;
+    }
+    if (count == 0) {
+      EXPECT_TRUE(std::isnan(part[0].mean_rad[2][i])) << i;
+    } else {
+      EXPECT_NEAR(part[0].mean_rad[2][i], sum / count, 1e-12) << i;
+    }
+  }
+  EXPECT_GT(ankle_samples_left_out, 0);  // the hidden stretch does fall inside a stride
+}
+
 // The cubic through evenly spaced samples of a cubic polynomial is exact between interior
 // frames (Catmull-Rom reproduces quadratics; the cubic term's error is checked against the
 // hand-worked h³ bound), and clamps at the clip's ends.

@@ -18,18 +18,21 @@ CycleCurves NormaliseCycles(const std::vector<double>& time_s, const LegTrack& l
   std::vector<std::array<Eigen::Vector3d, kCycleSamples>> curves;
   const double t0 = time_s.front();
   const double dt = (time_s.back() - t0) / std::max<std::size_t>(1, time_s.size() - 1);
-  auto measured = [&](double t) {
+  auto measured = [&](double t, int j) {
     if (leg.angles_observed.empty()) return true;
     const long k = std::lround((t - t0) / dt);
-    return k >= 0 && k < static_cast<long>(leg.angles_observed.size()) && leg.angles_observed[k];
+    return k >= 0 && k < static_cast<long>(leg.angles_observed.size()) &&
+           leg.angles_observed[k][j];
   };
   for (const Stride& s : strides) {
     if (s.leg != leg_index) continue;
     std::array<Eigen::Vector3d, kCycleSamples> curve;
     for (int i = 0; i < kCycleSamples; ++i) {
       const double t = s.touchdown_s + s.duration_s * i / (kCycleSamples - 1);
-      curve[i] = measured(t) ? InterpolateFrames(time_s, leg.q_rad, t)
-                             : Eigen::Vector3d::Constant(std::nan(""));
+      curve[i] = InterpolateFrames(time_s, leg.q_rad, t);
+      for (int j = 0; j < 3; ++j) {
+        if (!measured(t, j)) curve[i][j] = std::nan("");
+      }
     }
     curves.push_back(curve);
   }

@@ -5,8 +5,8 @@
 // 0 % and 100 % are the two touchdowns), by cubic interpolation between frames
 // (frame_interpolation.h), and the strides of each leg are averaged sample by sample with
 // their SD (sample SD, n − 1; NaN for a single stride). A sample whose nearest frame was
-// bridged by the fit (LegTrack::angles_observed false) is left out of that sample's mean; a
-// sample no stride observed is NaN.
+// bridged by the fit is left out of that sample's mean, angle by angle
+// (LegTrack::angles_observed); a sample no stride observed is NaN.
 
 #include <Eigen/Core>
 #include <array>

@@ -32,6 +32,7 @@
 // means with a reason (stride_plausibility.h); a foot seen in too few frames gets no events.
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -48,9 +49,10 @@ struct LegTrack {
   std::vector<Eigen::Vector2d> foot_m, hip_m;  // sagittal frame, per frame
   std::vector<Eigen::Vector3d> q_rad;          // θ2, θ3, θ4 per frame (may be empty)
   std::vector<bool> observed;                  // the foot seen in this frame; empty: always
-  // The angles measured (not bridged by the fit's prior) in this frame; empty: always. The
-  // cycle curves use these frames only.
-  std::vector<bool> angles_observed;
+  // Per frame, which of θ2, θ3, θ4 were measured (not bridged by the fit's prior); empty:
+  // all, always. Each angle's cycle curve uses its own measured frames only (a hidden foot
+  // leaves the knee's curve whole).
+  std::vector<std::array<bool, 3>> angles_observed;
 };
 
 struct GaitInput {

@@ -14,10 +14,16 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
     t.foot_m = leg.foot_m;
     t.hip_m = leg.hip_m;
     t.q_rad = leg.q;
-    // Angles the fit's prior bridged (a marker of the leg missing) are not observations.
-    if (leg.bridged.size() == static_cast<std::size_t>(n)) {
+    // Angles the fit's prior bridged (the frame's markers did not determine them) are not
+    // observations; per angle where the fit says which, else the whole frame.
+    if (leg.angle_bridged.size() == static_cast<std::size_t>(n)) {
       t.angles_observed.resize(n);
-      for (int k = 0; k < n; ++k) t.angles_observed[k] = !leg.bridged[k];
+      for (int k = 0; k < n; ++k) {
+        for (int j = 0; j < 3; ++j) t.angles_observed[k][j] = !leg.angle_bridged[k][j];
+      }
+    } else if (leg.bridged.size() == static_cast<std::size_t>(n)) {
+      t.angles_observed.resize(n);
+      for (int k = 0; k < n; ++k) t.angles_observed[k].fill(!leg.bridged[k]);
     }
     if (rows) {
       std::string distal;
