@@ -46,13 +46,16 @@ int BarLeft(const cv::Mat& image) {
   return -1;
 }
 
+// kFrames pattern frames at 30 fps through the ffmpeg-piped writer.
+void WritePatternClip(const fs::path& file) {
+  gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
+  for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
+  writer.Close();
+}
+
 TEST(VideoIo, WrittenFramesReadBackInOrderAndClose) {
   const fs::path dir = TempDir(), file = dir / "clip.mp4";
-  {
-    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
-    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
-    writer.Close();
-  }
+  WritePatternClip(file);
   gaitkit::FrameReader reader(file, 3);  // a short queue: the decoder waits for the reader
   EXPECT_EQ(reader.width(), kWidth);
   EXPECT_EQ(reader.height(), kHeight);
@@ -79,11 +82,7 @@ TEST(VideoIo, WrittenFramesReadBackInOrderAndClose) {
 // checked here: malloc often hands a freed buffer's address out again anyway.)
 TEST(VideoIo, KeptFramesAreNeverOverwrittenAndReleasedOnesAreReused) {
   const fs::path dir = TempDir(), file = dir / "clip.mp4";
-  {
-    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
-    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
-    writer.Close();
-  }
+  WritePatternClip(file);
   gaitkit::FrameReader reader(file, 3);
   std::vector<std::pair<int, cv::Mat>> kept;
   cv::Mat frame;
@@ -97,11 +96,7 @@ TEST(VideoIo, KeptFramesAreNeverOverwrittenAndReleasedOnesAreReused) {
 
 TEST(VideoIo, ReaderStopsCleanlyWhenDestroyedEarly) {
   const fs::path dir = TempDir(), file = dir / "clip.mp4";
-  {
-    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
-    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
-    writer.Close();
-  }
+  WritePatternClip(file);
   {
     gaitkit::FrameReader reader(file, 2);
     cv::Mat frame;
@@ -113,11 +108,7 @@ TEST(VideoIo, ReaderStopsCleanlyWhenDestroyedEarly) {
 
 TEST(VideoIo, TruncatedVideoEndsEarlyWithoutError) {
   const fs::path dir = TempDir(), file = dir / "clip.mp4";
-  {
-    gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
-    for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
-    writer.Close();
-  }
+  WritePatternClip(file);
   // Cut the file: the frames after the cut are gone (ffmpeg writes the index at the end,
   // so a cut file may not open at all: then it is an error naming the file, not a crash).
   fs::resize_file(file, fs::file_size(file) / 2);
