@@ -1,5 +1,7 @@
 // gaitkit: one binary, a table of subcommands (DESIGN.md §3).
 
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 #include <vector>
@@ -9,6 +11,14 @@
 #include "gaitkit/util/error.h"
 
 int main(int argc, char** argv) {
+  // Freed memory is kept for reuse, not handed back to the kernel: video frames (0.9-25 MB)
+  // and the trackers' buffers are allocated and freed hundreds of times, and on this VM every
+  // fresh page is a fault (~10-20 us). Measured on `track` (bench clips): page faults
+  // 151k -> 109k on the 10 s 720p clip, 100k -> 56k on dove_slow, 0.5-0.7 CPU-s less; same
+  // output. 32 MiB is glibc's largest mmap threshold (a 4K frame is 25 MB); the peak memory
+  // is unchanged, only its release is deferred to the process's end.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   using namespace gaitkit::cli;
   const std::vector<Command> commands = {PaperCommand(), SynthCommand(), CalibrateCommand(),
                                          TrackCommand(), FitCommand(),  RunCommand(),
