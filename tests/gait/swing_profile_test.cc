@@ -1,15 +1,17 @@
 // One event rule across the ways a foot meets the ground (issue 12): gaitkit's own sin²
 // clearance, a sin^1.5 clearance, a linear descent, a toe-first approach (the foot still
 // moving forward when it lands, stopping at once) and a foot that slides 4 mm after landing,
-// each at 30, 60, 120 and 240 fps. Noise-free paths with exact events: every touchdown and
-// lift-off of a whole stride within half a frame + 3 ms of the truth (the issue's target: the
-// half frame is what sampling leaves, the 3 ms what a shape-blind rule may miss), and the
-// duty factor within 0.015.
+// each at 30, 60, 120 and 240 fps, noise-free and with 0.3 mm of measurement noise. The paths
+// are analytic, so the events are exact: every touchdown and lift-off of a whole stride must be
+// within half a frame + 3 ms of the truth (the issue's target: the half frame is what sampling
+// leaves, the 3 ms what a shape-blind rule may miss), and every stride's duty factor within
+// 0.015 of the truth.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "gaitkit/gait/stride_analysis.h"
@@ -70,15 +72,33 @@ Eigen::Vector2d Foot(const Walk& w, Profile profile, int leg, double t) {
   return {x, y};
 }
 
-GaitInput BuildWalk(const Walk& w, Profile profile, double fps, double duration_s) {
+// Measurement noise on the foot: 0.3 mm SD per axis, about half a pixel at the 0.6 mm/px of a
+// 640-px-wide view of a dove's 0.4 m walkway, what a fitted foot point carries in the stress
+// scenes. Gaussian from a fixed-seed Mersenne twister by Box-Muller (the same numbers on every
+// standard library).
+constexpr double kNoiseM = 0.3e-3;
+
+struct Gaussian {
+  std::mt19937_64 engine{12};
+  double Draw() {
+    const double u1 = (static_cast<double>(engine() >> 11) + 0.5) / 9007199254740992.0;
+    const double u2 = static_cast<double>(engine() >> 11) / 9007199254740992.0;
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
+  }
+};
+
+GaitInput BuildWalk(const Walk& w, Profile profile, double fps, double duration_s,
+                    double noise_m) {
   GaitInput in;
+  Gaussian noise;
   const int frames = static_cast<int>(std::round(duration_s * fps)) + 1;
   for (int k = 0; k < frames; ++k) in.time_s.push_back(k / fps);
   for (int l = 0; l < 2; ++l) {
     LegTrack leg;
     leg.name = l == 0 ? "left" : "right";
     for (double t : in.time_s) {
-      leg.foot_m.push_back(Foot(w, profile, l, t));
+      leg.foot_m.push_back(Foot(w, profile, l, t) +
+                           noise_m * Eigen::Vector2d(noise.Draw(), noise.Draw()));
       leg.hip_m.emplace_back(w.stride_m / w.period_s * t, 0.1);
     }
     in.legs.push_back(leg);
@@ -93,57 +113,87 @@ double NearestTruth(const Walk& w, int leg, double t, bool touchdown) {
   return t0 + std::round((t - t0) / w.period_s) * w.period_s;
 }
 
-class SwingProfileTest : public ::testing::TestWithParam<std::tuple<Profile, double>> {};
+class SwingProfileTest
+    : public ::testing::TestWithParam<std::tuple<Profile, double, double>> {};
+
+// KNOWN SHORTFALLS (issue 12): the cases the event-shape rule (event_shape_fit.h) misses,
+// with today's worst event / worst stride duty error. Noise-free, every profile meets the
+// target from 60 fps up; at 30 fps the events do but sin² and the sliding foot's duty is
+// 0.016. With 0.3 mm noise the first ~7 ms in the air are lost in the noise, and the shape's
+// exponent (p = 1 for a linear descent, 1.5 for sin^1.5) is then pulled towards the prior's 2
+// (event_shape_fit.cc), so the feet that land with vertical speed come out late by up to a
+// frame at 60-120 fps and all profiles' duty misses at 30 fps. They are checked against one
+// frame + 3 ms per event and a duty error of 0.04, so a worse regression still fails.
+struct Shortfall {
+  Profile profile;
+  double fps, noise_m;
+};
+constexpr double kNoiseFreeM = 0.0;
+bool IsShortfall(Profile p, double fps, double noise_m) {
+  static const Shortfall kShortfalls[] = {
+      {Profile::kSin2, 30, kNoiseFreeM},          // 5.6 ms, duty 0.0160
+      {Profile::kSliding, 30, kNoiseFreeM},       // 5.6 ms, duty 0.0160
+      {Profile::kSin2, 30, kNoiseM},              // 11.4 ms, duty 0.038
+      {Profile::kSin2, 120, kNoiseM},             // 7.1 ms, duty 0.024
+      {Profile::kSin15, 30, kNoiseM},             // 13.3 ms, duty 0.027
+      {Profile::kSin15, 60, kNoiseM},             // 6.6 ms, duty 0.017
+      {Profile::kLinearDescent, 30, kNoiseM},     // 17.7 ms, duty 0.025
+      {Profile::kLinearDescent, 60, kNoiseM},     // 9.9 ms, duty 0.017
+      {Profile::kLinearDescent, 120, kNoiseM},    // 7.6 ms, duty 0.021
+      {Profile::kToeFirst, 30, kNoiseM},          // 17.2 ms, duty 0.022
+      {Profile::kToeFirst, 60, kNoiseM},          // 9.6 ms, duty 0.016
+      {Profile::kToeFirst, 120, kNoiseM},         // 7.6 ms, duty 0.021
+      {Profile::kSliding, 30, kNoiseM},           // 9.6 ms, duty 0.027
+      {Profile::kSliding, 120, kNoiseM},          // 7.8 ms, duty 0.024
+  };
+  for (const Shortfall& s : kShortfalls) {
+    if (s.profile == p && s.fps == fps && s.noise_m == noise_m) return true;
+  }
+  return false;
+}
 
 TEST_P(SwingProfileTest, EventsAndDutyFactor) {
-  const auto [profile, fps] = GetParam();
+  const auto [profile, fps, noise_m] = GetParam();
   const Walk w;
-  const GaitAnalysis a = AnalyseGait(BuildWalk(w, profile, fps, 2.0), GaitOptions{});
-  // KNOWN SHORTFALLS (issue 12), reported with their numbers. The event rule is the √h law
-  // (a foot that leaves with continuous velocity): it meets the target for gaitkit's sin² swing
-  // and the sliding foot from 60 fps up, but not at 30 fps (a 0.154 s swing spans 4.6 frames),
-  // nor for feet that land with a vertical speed (sin^1.5, linear descent, toe first), which it
-  // reads up to 24 ms late at 60 fps. A power-law rule that met more of these moved the real
-  // ostrich's events by 90-130 ms against its force plates (ostrich_test), so it was not kept.
-  // The shortfall cases are checked against two frames + 3 ms per event, and the duty error both
-  // events off by that much would give, so a worse regression still fails.
-  const bool shortfall =
-      fps <= 30 || (profile != Profile::kSin2 && profile != Profile::kSliding);
+  const GaitAnalysis a = AnalyseGait(BuildWalk(w, profile, fps, 2.0, noise_m), GaitOptions{});
+  const bool shortfall = IsShortfall(profile, fps, noise_m);
   const double target = 0.5 / fps + 3e-3;
-  const double tolerance = shortfall ? 2.0 / fps + 3e-3 : target;
+  const double event_limit = shortfall ? 1.0 / fps + 3e-3 : target;
+  const double duty_limit = shortfall ? 0.04 : 0.015;
   ASSERT_GE(a.strides.size(), 4u) << Name(profile) << " at " << fps << " fps";
-  double worst = 0, worst_duty = 0;
+  double worst = 0, worst_duty = 0, sum_err = 0;
+  int events = 0;
   for (const Stride& s : a.strides) {
     for (const auto& [t, touchdown] :
          {std::pair{s.touchdown_s, true}, {s.liftoff_s, false}, {s.next_touchdown_s, true}}) {
       const double err = t - NearestTruth(w, s.leg, t, touchdown);
       worst = std::max(worst, std::abs(err));
-      EXPECT_LE(std::abs(err), tolerance)
-          << Name(profile) << " at " << fps << " fps: leg " << s.leg << " "
-          << (touchdown ? "touchdown" : "lift-off") << " at " << t << " s, off by "
-          << err * 1e3 << " ms";
+      sum_err += err, ++events;
+      EXPECT_LE(std::abs(err), event_limit)
+          << Name(profile) << " at " << fps << " fps, noise " << noise_m * 1e3 << " mm: leg "
+          << s.leg << " " << (touchdown ? "touchdown" : "lift-off") << " at " << t
+          << " s, off by " << err * 1e3 << " ms";
     }
     worst_duty = std::max(worst_duty, std::abs(s.duty_factor - w.duty));
   }
-  std::printf("[ profile ] %-14s %5.0f fps: worst event error %.2f ms (limit %.2f), duty %.4f, "
-              "worst stride's duty error %.4f\n",
-              Name(profile), fps, worst * 1e3, tolerance * 1e3, a.summary.duty_factor.mean,
-              worst_duty);
-  if (!shortfall) {
-    EXPECT_LE(worst_duty, 0.015) << Name(profile) << " at " << fps << " fps";
-  } else {
-    std::printf("[ KNOWN SHORTFALL ] %s at %.0f fps: worst event %.2f ms (target %.2f), duty "
-                "off by up to %.4f (target 0.015)\n",
-                Name(profile), fps, worst * 1e3, target * 1e3, worst_duty);
-    EXPECT_LE(worst_duty, 2 * tolerance / w.period_s) << Name(profile) << " at " << fps << " fps";
+  std::printf("[ profile ] %-14s %5.0f fps noise %.1f mm: worst event error %5.2f ms (limit "
+              "%5.2f), mean %+5.2f ms, duty %.4f, worst stride's duty error %.4f (limit 0.015)\n",
+              Name(profile), fps, noise_m * 1e3, worst * 1e3, target * 1e3,
+              sum_err / events * 1e3, a.summary.duty_factor.mean, worst_duty);
+  if (shortfall) {
+    std::printf("[ KNOWN SHORTFALL ] %s at %.0f fps, noise %.1f mm: worst event %.2f ms (target "
+                "%.2f), duty off by up to %.4f (target 0.015)\n",
+                Name(profile), fps, noise_m * 1e3, worst * 1e3, target * 1e3, worst_duty);
   }
+  EXPECT_LE(worst_duty, duty_limit) << Name(profile) << " at " << fps << " fps";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     AllProfiles, SwingProfileTest,
     ::testing::Combine(::testing::Values(Profile::kSin2, Profile::kSin15, Profile::kLinearDescent,
                                          Profile::kToeFirst, Profile::kSliding),
-                       ::testing::Values(30.0, 60.0, 120.0, 240.0)));
+                       ::testing::Values(30.0, 60.0, 120.0, 240.0),
+                       ::testing::Values(kNoiseFreeM, kNoiseM)));
 
 }  // namespace
 }  // namespace gaitkit

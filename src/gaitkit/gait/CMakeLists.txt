@@ -5,5 +5,6 @@ gaitkit_add_library(gait
           phase_merge.cc
           stride_plausibility.cc
           event_table.cc
+          event_shape_fit.cc
           treadmill.cc
   DEPS gaitkit::fit gaitkit::track gaitkit::util)

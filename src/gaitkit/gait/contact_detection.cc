@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaitkit/gait/event_shape_fit.h"
 #include "gaitkit/gait/phase_merge.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/stats.h"
@@ -120,17 +121,36 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
   out.merged_same_footprint = MergeSameFootprint(&out.contact, foot_m, options.same_footprint_m);
   // Events between frames: where the speed crosses its threshold (on for a touchdown, off for
   // a lift-off), linearly interpolated between the two frames around the change...
+  std::vector<ContactChange> changes;
+  std::vector<double> coarse_s;
   for (int k = 1; k < n; ++k) {
     if (out.contact[k] == out.contact[k - 1]) continue;
     const double threshold = out.contact[k] ? used.speed_on_m_s : used.speed_off_m_s;
     const double v0 = speed(k - 1), v1 = speed(k);
     double w = 0.5;
     if (std::abs(v1 - v0) > 1e-12) w = std::clamp((threshold - v0) / (v1 - v0), 0.0, 1.0);
-    double t = time_s[k - 1] + w * (time_s[k] - time_s[k - 1]);
-    const double coarse = t;
-    if (options.refine_events) t = RefineEvent(time_s, foot_m, out.contact, k, used, t);
-    (out.contact[k] ? out.touchdown_s : out.liftoff_s).push_back(t);
-    (out.contact[k] ? out.touchdown_refined : out.liftoff_refined).push_back(t != coarse);
+    const double coarse = time_s[k - 1] + w * (time_s[k] - time_s[k - 1]);
+    coarse_s.push_back(coarse);
+    changes.push_back({k, static_cast<bool>(out.contact[k]),
+                       options.refine_events
+                           ? RefineEvent(time_s, foot_m, out.contact, k, used, coarse)
+                           : coarse});
+  }
+  // ...then timed from the trial's own shape of the height near the ground (event_shape_fit.h)
+  // where that shape describes the event's frames; elsewhere the √h time stands.
+  EventShapeResult shaped;
+  if (options.refine_events && options.shape_events) {
+    std::vector<double> y;
+    for (const Eigen::Vector2d& p : foot_m) y.push_back(p.y());
+    shaped = FitEventShapes(time_s, y, out.contact, changes, excursion_m, EventShapeOptions{});
+  }
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    const bool by_shape = !shaped.refined.empty() && shaped.refined[i];
+    const double t = by_shape ? shaped.time_s[i] : changes[i].fallback_s;
+    const bool refined = by_shape || t != coarse_s[i];
+    (changes[i].touchdown ? out.touchdown_s : out.liftoff_s).push_back(t);
+    (changes[i].touchdown ? out.touchdown_refined : out.liftoff_refined).push_back(refined);
+    (changes[i].touchdown ? out.touchdown_shaped : out.liftoff_shaped).push_back(by_shape);
   }
   return out;
 }

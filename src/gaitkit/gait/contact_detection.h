@@ -37,6 +37,9 @@ struct ContactOptions {
   // counting a frame as clear of that level above max(4 × its noise, this).
   bool refine_events = true;
   double refine_min_height_m = 0.2e-3;
+  // Where the trial's own event shape describes an event's frames, time it from that shape
+  // instead (event_shape_fit.h: one rule for every swing profile); √h elsewhere.
+  bool shape_events = true;
   void Check() const;
 };
 
@@ -52,6 +55,8 @@ struct ContactEvents {
   // speed threshold's crossing stands (the refinement had too short a stance or its result
   // fell outside the frames around the change).
   std::vector<bool> touchdown_refined, liftoff_refined;
+  // Of those, the ones the trial's event shape timed (the rest: √h, or the threshold).
+  std::vector<bool> touchdown_shaped, liftoff_shaped;
 };
 
 // `time_s` evenly spaced; `foot_m` the foot point per frame. Throws Error for fewer than 5

@@ -1,0 +1,368 @@
+#include "gaitkit/gait/event_shape_fit.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "gaitkit/util/stats.h"
+
+namespace gaitkit {
+
+namespace {
+
+// One event's frames: times, heights above its stance level, and the range its time may take.
+// τ = sign·(t − t_event): +1 for a lift-off (the swing follows), −1 for a touchdown.
+struct Window {
+  int change = 0;
+  double sign = 1;
+  std::vector<double> t, h;
+  double lo_s = 0, hi_s = 0;
+  double event_s = 0;
+  double stance_sd_m = 0;  // the stance heights' robust SD: the measurement noise
+  double cap_m = 0;        // the window's top: a share of the swing's clearance
+};
+
+struct Shape {
+  double p = 2, a = 0, c = 0;
+  double Height(double u) const { return u <= 0 ? 0.0 : std::pow(u, p) * (a + u * c); }
+};
+
+// Sum of squared residuals of one window for an event at `event_s`; `scale_s` makes τ O(1).
+double WindowSse(const Window& w, const Shape& s, double event_s, double scale_s) {
+  double sse = 0;
+  for (std::size_t i = 0; i < w.t.size(); ++i) {
+    const double r = w.h[i] - s.Height(w.sign * (w.t[i] - event_s) / scale_s);
+    sse += r * r;
+  }
+  return sse;
+}
+
+// (A, C) pooled over every window by least squares given p and the event times. Two terms:
+// a third, u^(p+2), fitted a noise-free sin² bend better (events within 0.6 ms instead of
+// 2.6 ms at 60-240 fps) but followed the noise of a real path (events up to 15 ms off at
+// 0.3 mm of noise), so it is not used.
+bool FitSharedAmplitudes(const std::vector<Window>& ws, const std::vector<double>& event_s,
+                         double scale_s, Shape* s) {
+  Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (std::size_t k = 0; k < ws.size(); ++k) {
+    const Window& w = ws[k];
+    for (std::size_t i = 0; i < w.t.size(); ++i) {
+      const double u = w.sign * (w.t[i] - event_s[k]) / scale_s;
+      if (u <= 0) continue;
+      const double f = std::pow(u, s->p);
+      const Eigen::Vector2d g(f, f * u);
+      m += g * g.transpose(), r += w.h[i] * g;
+      ++n;
+    }
+  }
+  if (n < 4) return false;
+  const Eigen::Vector2d x = m.ldlt().solve(r);
+  if (!x.allFinite()) return false;
+  s->a = x(0), s->c = x(1);
+  return s->a > 0;
+}
+
+// Golden-section refinement of a 1-D function around `x` within ±`half` (and [lo, hi]).
+template <typename F>
+double Refine(F f, double x, double half, double lo, double hi, double* fx) {
+  double a = std::max(lo, x - half), b = std::min(hi, x + half);
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double x1 = b - g * (b - a), x2 = a + g * (b - a);
+  double f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 25; ++it) {
+    if (f1 < f2) {
+      b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = f(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = f(x2);
+    }
+  }
+  const double m = 0.5 * (a + b), fm = f(m);
+  if (fm < *fx) {
+    *fx = fm;
+    return m;
+  }
+  return x;
+}
+
+// The event time minimising the window's residuals for a given shape: a half-frame grid over
+// the window's range, then golden-section search around the best point. A grid, not a descent
+// from the threshold's time, so a shape that starts at the wrong frame is not a trap.
+double BestEventTime(const Window& w, const Shape& s, double scale_s, double dt,
+                     double* sse_out) {
+  auto sse = [&](double t) { return WindowSse(w, s, t, scale_s); };
+  const double step = dt / 2;
+  double best_t = w.lo_s, best = std::numeric_limits<double>::infinity();
+  for (double t = w.lo_s; t <= w.hi_s + 1e-12; t += step) {
+    const double v = sse(t);
+    if (v < best) best = v, best_t = t;
+  }
+  best_t = Refine(sse, best_t, step, w.lo_s, w.hi_s, &best);
+  *sse_out = best;
+  return best_t;
+}
+
+// The measurement noise: the stance heights' median robust SD (floored, for noise-free paths).
+double NoiseVariance(const std::vector<Window>& ws, double cap_m) {
+  std::vector<double> sds;
+  for (const Window& w : ws) sds.push_back(w.stance_sd_m);
+  return std::pow(std::max(Median(sds), 1e-4 * cap_m), 2);
+}
+
+// A fit's score: its residuals in units of the noise plus the exponent's prior (below).
+double Posterior(double sse, double p, double noise_var, const EventShapeOptions& options) {
+  return sse / noise_var + std::pow((p - options.prior_exponent) / options.prior_exponent_sd, 2);
+}
+
+double SharedSse(const std::vector<Window>& ws, const Shape& s, const std::vector<double>& times,
+                 double scale_s) {
+  double sse = 0;
+  for (std::size_t k = 0; k < ws.size(); ++k) sse += WindowSse(ws[k], s, times[k], scale_s);
+  return sse;
+}
+
+// The least residuals of the shape with every event held at its fallback (√h) time: the
+// exponent on the same grid, (A, C) by least squares.
+double FallbackSse(const std::vector<Window>& ws, const std::vector<double>& times,
+                   const EventShapeOptions& options, double scale_s) {
+  double best = std::numeric_limits<double>::infinity();
+  for (double p = options.min_exponent; p <= options.max_exponent + 1e-9; p += 0.1) {
+    Shape s;
+    s.p = p;
+    if (FitSharedAmplitudes(ws, times, scale_s, &s))
+      best = std::min(best, SharedSse(ws, s, times, scale_s));
+  }
+  return best;
+}
+
+// The F distribution's 99th percentile with (k1, k2) degrees of freedom, by Paulson's
+// normal approximation of F^(1/3) (within a few % of the tables for k2 >= 3), solved by
+// bisection.
+double FQuantile99(int k1, int k2) {
+  const double a1 = 2.0 / (9.0 * k1), a2 = 2.0 / (9.0 * k2), z = 2.3263;
+  auto zscore = [&](double f) {
+    const double c = std::cbrt(f);
+    return ((1 - a2) * c - (1 - a1)) / std::sqrt(a1 + c * c * a2);
+  };
+  double lo = 1, hi = 1e4;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    (zscore(mid) < z ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+struct FitResult {
+  Shape shape;
+  std::vector<double> event_s;
+  double sse = std::numeric_limits<double>::infinity();
+};
+
+// One shape (p, A, C) shared by every event of the type, each event only its own time. For
+// each p on a 0.1 grid: A on a log grid with C = 0, each point scored by every event's best
+// time, then A refined; from those times, (A, C) by variable projection (below). The exponent
+// is chosen with a prior (below).
+FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions& options,
+                         double dt, double scale_s, double cap_m) {
+  auto score = [&](Shape s, std::vector<double>* times) {
+    double total = 0;
+    if (times) times->clear();
+    for (const Window& w : ws) {
+      double sse = 0;
+      const double t = BestEventTime(w, s, scale_s, dt, &sse);
+      total += sse;
+      if (times) times->push_back(t);
+    }
+    return total;
+  };
+  FitResult best;
+  std::vector<FitResult> by_p;
+  for (double p = options.min_exponent; p <= options.max_exponent + 1e-9; p += 0.1) {
+    Shape s;
+    s.p = p;
+    double best_log_a = 0, best_sse = std::numeric_limits<double>::infinity();
+    const double lo = std::log(0.1 * cap_m), hi = std::log(30 * cap_m), step = (hi - lo) / 24;
+    for (double la = lo; la <= hi + 1e-12; la += step) {
+      s.a = std::exp(la);
+      const double v = score(s, nullptr);
+      if (v < best_sse) best_sse = v, best_log_a = la;
+    }
+    best_log_a = Refine(
+        [&](double la) {
+          Shape t = s;
+          t.a = std::exp(la);
+          return score(t, nullptr);
+        },
+        best_log_a, step, lo, hi, &best_sse);
+    FitResult r;
+    r.shape = s, r.shape.a = std::exp(best_log_a), r.sse = best_sse;
+    by_p.push_back(r);
+  }
+  // Then the bend C, for every exponent: (A, C) pooled by least squares given
+  // the event times, the times given the shape, alternated.
+  // Scored with the exponent's prior: the residuals in units of the measurement noise (the
+  // stance heights' scatter) plus ((p - 2) / prior_sd)². Noise-free data pick p by their
+  // residuals alone; noisy ones, whose first millimetre in the air is lost in the noise and
+  // fits a late, steep start (p near 1) as well as an early, gentle one, lean to p = 2, the
+  // exponent of a foot whose vertical velocity is continuous.
+  const double noise_var = NoiseVariance(ws, cap_m);
+  auto posterior = [&](const FitResult& r) {
+    return Posterior(r.sse, r.shape.p, noise_var, options);
+  };
+  std::sort(by_p.begin(), by_p.end(),
+            [&](const FitResult& a, const FitResult& b) { return posterior(a) < posterior(b); });
+  // Variable projection: (A, C) solved for any set of event times, so the residual is a
+  // function of the times alone; each time in turn is searched on a half-frame grid and
+  // refined (coordinate descent), from the one-term fit's times.
+  auto pooled_sse = [&](Shape s, const std::vector<double>& times) {
+    if (!FitSharedAmplitudes(ws, times, scale_s, &s)) return std::numeric_limits<double>::infinity();
+    double total = 0;
+    for (std::size_t k = 0; k < ws.size(); ++k) total += WindowSse(ws[k], s, times[k], scale_s);
+    return total;
+  };
+  for (std::size_t i = 0; i < by_p.size(); ++i) {
+    FitResult r = by_p[i];
+    r.sse = score(r.shape, &r.event_s);
+    std::vector<double> times = r.event_s;
+    double sse = pooled_sse(r.shape, times);
+    for (int sweep = 0; sweep < 4 && std::isfinite(sse); ++sweep) {
+      double moved = 0;
+      for (std::size_t k = 0; k < ws.size(); ++k) {
+        auto f = [&](double t) {
+          std::vector<double> trial = times;
+          trial[k] = t;
+          return pooled_sse(r.shape, trial);
+        };
+        double best_t = times[k], best_v = sse;
+        for (double t = ws[k].lo_s; t <= ws[k].hi_s + 1e-12; t += dt / 2) {
+          const double v = f(t);
+          if (v < best_v) best_v = v, best_t = t;
+        }
+        best_t = Refine(f, best_t, dt / 2, ws[k].lo_s, ws[k].hi_s, &best_v);
+        moved = std::max(moved, std::abs(best_t - times[k]));
+        times[k] = best_t, sse = best_v;
+      }
+      if (moved < dt / 100) break;
+    }
+    Shape s = r.shape;
+    if (std::isfinite(sse) && sse < r.sse && FitSharedAmplitudes(ws, times, scale_s, &s)) {
+      r.shape = s, r.sse = sse, r.event_s = times;
+    }
+    if (best.event_s.empty() || posterior(r) < posterior(best)) best = r;
+  }
+  return best;
+}
+
+}  // namespace
+
+EventShapeResult FitEventShapes(const std::vector<double>& time_s,
+                                const std::vector<double>& height_m,
+                                const std::vector<bool>& contact,
+                                const std::vector<ContactChange>& changes, double clearance_m,
+                                const EventShapeOptions& options) {
+  EventShapeResult out;
+  for (const ContactChange& c : changes) out.time_s.push_back(c.fallback_s);
+  out.refined.assign(changes.size(), false);
+  const int n = static_cast<int>(time_s.size());
+  if (n < 5 || !(clearance_m > 0)) return out;
+  const double dt = (time_s.back() - time_s.front()) / (n - 1);
+  std::vector<Window> by_type[2];  // [0] lift-offs, [1] touchdowns
+  for (std::size_t ci = 0; ci < changes.size(); ++ci) {
+    const ContactChange& c = changes[ci];
+    const int k = c.frame;
+    if (k < 1 || k >= n) continue;
+    // The stance next to the change, and the step from it into the swing.
+    int a = c.touchdown ? k : k - 1, b = a;
+    while (a > 0 && contact[a - 1]) --a;
+    while (b + 1 < n && contact[b + 1]) ++b;
+    if (b - a + 1 < 3) continue;
+    std::vector<double> stance(height_m.begin() + a, height_m.begin() + b + 1);
+    const double level = Median(stance);
+    const double stance_sd = RobustSigma(stance);
+    const int step = c.touchdown ? -1 : 1;
+    const int edge = c.touchdown ? a : b;  // the stance frame next to the swing
+    // This swing's own clearance (its peak above the level), if lower than the foot's: a
+    // foot path that leaves the view or flies off where it was bridged must not stretch the
+    // window over the whole swing, where no power law holds.
+    double peak = 0;
+    for (int j = edge + step; j >= 0 && j < n && !contact[j]; j += step)
+      peak = std::max(peak, height_m[j] - level);
+    const double swing_clearance = std::min(peak, clearance_m);
+    if (!(swing_clearance > 0)) continue;
+    if (stance_sd > options.max_stance_sd_fraction * clearance_m) continue;
+    Window w;
+    w.change = static_cast<int>(ci);
+    w.sign = step;
+    // Half the foot's clearance, but never past 80 % of this swing's own peak (so the window
+    // stops before the apex even where the clearance overstates this swing).
+    const double cap = std::min(options.window_fraction_of_clearance * clearance_m, 0.8 * peak);
+    w.cap_m = cap;
+    int swing = 0;
+    for (int j = edge + step; j >= 0 && j < n && !contact[j]; j += step) {
+      if (height_m[j] - level >= cap) break;
+      w.t.push_back(time_s[j]), w.h.push_back(height_m[j] - level);
+      ++swing;
+    }
+    if (swing == 0) continue;
+    w.stance_sd_m = stance_sd;
+    const int ground = std::min(std::max(3, swing + 1), (b - a + 2) / 2);
+    int innermost = edge;
+    for (int i = 0; i < ground; ++i) {
+      const int j = edge - step * i;
+      w.t.push_back(time_s[j]), w.h.push_back(height_m[j] - level);
+      innermost = j;
+    }
+    const double t_in = time_s[innermost], t_out = time_s[edge + step * swing];
+    w.lo_s = std::min(t_in, t_out), w.hi_s = std::max(t_in, t_out);
+    w.event_s = std::clamp(c.fallback_s, w.lo_s, w.hi_s);
+    by_type[c.touchdown ? 1 : 0].push_back(w);
+  }
+  for (int type = 0; type < 2; ++type) {
+    if (by_type[type].empty()) continue;
+    const std::vector<Window>& ws = by_type[type];
+    double scale_s = dt;
+    std::vector<double> caps;
+    for (const Window& w : ws) {
+      scale_s = std::max(scale_s, w.hi_s - w.lo_s);
+      caps.push_back(w.cap_m);
+    }
+    const double cap_m = Median(caps);
+    // A shape shared by two events is not identified at a low frame rate: with two frames
+    // each below the window's top, a wrong time and a bent shape fit them as well as the
+    // truth (dove_slow's fitted left foot at 60 fps: both touchdowns timed 45-52 ms into the
+    // stance by the free fit). At least `min_events` events pool the shape.
+    const int events = static_cast<int>(ws.size());
+    if (events < options.min_events) continue;
+    const FitResult fit = FitSharedShape(ws, options, dt, scale_s, cap_m);
+    if (fit.event_s.size() != by_type[type].size()) continue;
+    // The shape's times replace the fallback ones only where the frames reject the fallback:
+    // an F test of the free fit against the shape refitted with every event held at its √h
+    // time (one degree of freedom per event), at the 1 % level, the noise taken from the free
+    // fit's own residuals. Not from the stance: a fitted foot is held still in stance by the
+    // leg model, and its stance heights scatter by a third of its swing's (0.05 against
+    // 0.1-0.3 mm on dove_slow), so a stance-scaled test calls any misfit significant.
+    // Otherwise the √h rule, exact for a foot whose vertical velocity is continuous, stands.
+    std::vector<double> fallback;
+    for (const Window& w : ws) fallback.push_back(changes[w.change].fallback_s);
+    int points = 0;
+    for (const Window& w : ws) points += static_cast<int>(w.t.size());
+    const int dof = points - 3 - events;
+    if (dof < 1) continue;
+    const double held_sse = FallbackSse(ws, fallback, options, scale_s);
+    const double free_sse = SharedSse(ws, fit.shape, fit.event_s, scale_s);
+    const double f = (held_sse - free_sse) / events / std::max(free_sse / dof, 1e-300);
+    (type == 0 ? out.liftoff_f_ratio : out.touchdown_f_ratio) = f / FQuantile99(events, dof);
+    if (!(f > FQuantile99(events, dof))) continue;
+    for (std::size_t i = 0; i < fit.event_s.size(); ++i) {
+      out.time_s[by_type[type][i].change] = fit.event_s[i];
+      out.refined[by_type[type][i].change] = true;
+    }
+    (type == 0 ? out.liftoff_exponent : out.touchdown_exponent) = fit.shape.p;
+  }
+  return out;
+}
+
+}  // namespace gaitkit
