@@ -205,7 +205,9 @@ TEST(RobustGaitTest, NoStrideOffByFivePercentWithoutWarning) {
                          0.182 * 1.06});
   EXPECT_EQ(out3, 0u);
   ASSERT_EQ(w3.size(), 1u);
-  EXPECT_THAT(w3[0], HasSubstr("1 stride(s) differ from the trial's centre by more than 5.0 %"));
+  // The flagged stride is named (index 6, the 6 % one), with how far off it is.
+  EXPECT_THAT(w3[0], HasSubstr("stride 6 of leg 'left'"));
+  EXPECT_THAT(w3[0], HasSubstr("differs from the trial's median by 6.0 %"));
 }
 
 // Defect 6: a foot that pauses in mid-air (a robot at the top of its swing, or a bridged path
@@ -321,7 +323,8 @@ TEST(RobustGaitTest, EventsAndStepsTables) {
   for (const LegGait& g : a.legs) rows += g.contacts.touchdown_s.size() + g.contacts.liftoff_s.size();
   EXPECT_EQ(static_cast<std::size_t>(std::count(events.begin(), events.end(), '\n')), rows + 1);
   EXPECT_THAT(events, HasSubstr("left,touchdown,0.50"));  // 0.0637 + 0.44 = 0.5037
-  EXPECT_THAT(events, HasSubstr(",height_refined,"));
+  // Refined events: by √h or by the trial's shape (which one depends on the F test).
+  EXPECT_THAT(events, ::testing::AnyOf(HasSubstr(",height_refined,"), HasSubstr(",shape_fitted,")));
   EXPECT_THAT(events, HasSubstr(",partial"));
   const std::string steps = StepsCsv(a);
   EXPECT_EQ(static_cast<std::size_t>(std::count(steps.begin(), steps.end(), '\n')),

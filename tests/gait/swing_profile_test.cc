@@ -116,12 +116,13 @@ double NearestTruth(const Walk& w, int leg, double t, bool touchdown) {
 class SwingProfileTest
     : public ::testing::TestWithParam<std::tuple<Profile, double, double>> {};
 
-// KNOWN SHORTFALLS (issue 12): the cases the event-shape rule (event_shape_fit.h) misses,
-// with today's worst event / worst stride duty error. Noise-free, every profile meets the
-// target from 60 fps up; at 30 fps the events do but sin² and the sliding foot's duty is
-// 0.016. With 0.3 mm noise the first ~7 ms in the air are lost in the noise, and the shape's
-// exponent (p = 1 for a linear descent, 1.5 for sin^1.5) is then pulled towards the prior's 2
-// (event_shape_fit.cc), so the feet that land with vertical speed come out late by up to a
+// KNOWN SHORTFALLS (issue 12): the cases the event rule misses (the trial's event shape,
+// event_shape_fit.h, where it applies; √h elsewhere), with today's worst event / worst stride
+// duty error. Noise-free, every profile meets the target from 60 fps up, and at 30 fps all
+// events do but sin² and the sliding foot's duty is 0.016. With 0.3 mm noise the first ~7 ms
+// in the air are lost in the noise: the shape's exponent (p = 1 for a linear descent, 1.5 for
+// sin^1.5) is pulled towards the prior's 2, or the F test cannot reject the √h times, which
+// are late for a foot that lands with vertical speed; so those feet come out late by up to a
 // frame at 60-120 fps and all profiles' duty misses at 30 fps. They are checked against one
 // frame + 3 ms per event and a duty error of 0.04, so a worse regression still fails.
 struct Shortfall {
@@ -133,17 +134,17 @@ bool IsShortfall(Profile p, double fps, double noise_m) {
   static const Shortfall kShortfalls[] = {
       {Profile::kSin2, 30, kNoiseFreeM},          // 5.6 ms, duty 0.0160
       {Profile::kSliding, 30, kNoiseFreeM},       // 5.6 ms, duty 0.0160
-      {Profile::kSin2, 30, kNoiseM},              // 11.4 ms, duty 0.038
-      {Profile::kSin2, 120, kNoiseM},             // 7.1 ms, duty 0.024
-      {Profile::kSin15, 30, kNoiseM},             // 13.3 ms, duty 0.027
+      {Profile::kSin2, 30, kNoiseM},              // 11.7 ms, duty 0.032
+      {Profile::kSin2, 120, kNoiseM},             // 7.1 ms, duty 0.017
+      {Profile::kSin15, 30, kNoiseM},             // 13.3 ms, duty 0.032
       {Profile::kSin15, 60, kNoiseM},             // 6.6 ms, duty 0.017
-      {Profile::kLinearDescent, 30, kNoiseM},     // 17.7 ms, duty 0.025
-      {Profile::kLinearDescent, 60, kNoiseM},     // 9.9 ms, duty 0.017
+      {Profile::kLinearDescent, 30, kNoiseM},     // 17.7 ms, duty 0.026
+      {Profile::kLinearDescent, 60, kNoiseM},     // 14.1 ms, duty 0.038
       {Profile::kLinearDescent, 120, kNoiseM},    // 7.6 ms, duty 0.021
-      {Profile::kToeFirst, 30, kNoiseM},          // 17.2 ms, duty 0.022
-      {Profile::kToeFirst, 60, kNoiseM},          // 9.6 ms, duty 0.016
+      {Profile::kToeFirst, 30, kNoiseM},          // 17.2 ms, duty 0.021
+      {Profile::kToeFirst, 60, kNoiseM},          // 9.6 ms, duty 0.020
       {Profile::kToeFirst, 120, kNoiseM},         // 7.6 ms, duty 0.021
-      {Profile::kSliding, 30, kNoiseM},           // 9.6 ms, duty 0.027
+      {Profile::kSliding, 30, kNoiseM},           // 11.7 ms, duty 0.032
       {Profile::kSliding, 120, kNoiseM},          // 7.8 ms, duty 0.024
   };
   for (const Shortfall& s : kShortfalls) {
@@ -155,12 +156,25 @@ bool IsShortfall(Profile p, double fps, double noise_m) {
 TEST_P(SwingProfileTest, EventsAndDutyFactor) {
   const auto [profile, fps, noise_m] = GetParam();
   const Walk w;
-  const GaitAnalysis a = AnalyseGait(BuildWalk(w, profile, fps, 2.0, noise_m), GaitOptions{});
+  const GaitInput input = BuildWalk(w, profile, fps, 2.0, noise_m);
+  const GaitAnalysis a = AnalyseGait(input, GaitOptions{});
+  // The √h rule alone, for the comparison printed below (not asserted: where the shape is
+  // not used the two are the same).
+  GaitOptions sqrt_only;
+  sqrt_only.contact.shape_events = false;
+  const GaitAnalysis b = AnalyseGait(input, sqrt_only);
   const bool shortfall = IsShortfall(profile, fps, noise_m);
   const double target = 0.5 / fps + 3e-3;
   const double event_limit = shortfall ? 1.0 / fps + 3e-3 : target;
   const double duty_limit = shortfall ? 0.04 : 0.015;
   ASSERT_GE(a.strides.size(), 4u) << Name(profile) << " at " << fps << " fps";
+  double sqrt_worst = 0, sqrt_worst_duty = 0;
+  for (const Stride& s : b.strides) {
+    for (const auto& [t, touchdown] :
+         {std::pair{s.touchdown_s, true}, {s.liftoff_s, false}, {s.next_touchdown_s, true}})
+      sqrt_worst = std::max(sqrt_worst, std::abs(t - NearestTruth(w, s.leg, t, touchdown)));
+    sqrt_worst_duty = std::max(sqrt_worst_duty, std::abs(s.duty_factor - w.duty));
+  }
   double worst = 0, worst_duty = 0, sum_err = 0;
   int events = 0;
   for (const Stride& s : a.strides) {
@@ -180,6 +194,9 @@ TEST_P(SwingProfileTest, EventsAndDutyFactor) {
               "%5.2f), mean %+5.2f ms, duty %.4f, worst stride's duty error %.4f (limit 0.015)\n",
               Name(profile), fps, noise_m * 1e3, worst * 1e3, target * 1e3,
               sum_err / events * 1e3, a.summary.duty_factor.mean, worst_duty);
+  std::printf("[ sqrt(h) ] %-14s %5.0f fps noise %.1f mm: worst event error %5.2f ms, worst "
+              "stride's duty error %.4f (the rule alone)\n",
+              Name(profile), fps, noise_m * 1e3, sqrt_worst * 1e3, sqrt_worst_duty);
   if (shortfall) {
     std::printf("[ KNOWN SHORTFALL ] %s at %.0f fps, noise %.1f mm: worst event %.2f ms (target "
                 "%.2f), duty off by up to %.4f (target 0.015)\n",

@@ -76,7 +76,7 @@ struct Shortfall {
 constexpr Shortfall kShortfalls[] = {
     {"stress_00", "near_leg_missed_share", 0.31},  // 0.201 with learned colour gates (0.2078 before)
     {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
-    {"stress_00", "duty_factor_error", 0.13},  // 0.08238 today
+    {"stress_00", "duty_factor_error", 0.091},  // 0.06032 (h25 event rule; 0.08238 before)
     // "bridged" = pose not determined (fit/pose_determination.h): stress_00 now 0, so its
     // entry is gone; the frames it no longer hides expose one silent wrong angle: an
     // unconfirmed hip_R (confidence 0.49, 72 mm off) with the knee missing bends the knee 59°.
@@ -86,13 +86,16 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_01", "bridged_visible_share", 0.17},  // 0.1071 (h22, new meaning)
     {"stress_02", "near_leg_missed_share", 0.11},  // 0.06977 today
     {"stress_02", "stride_frequency_error", 0.11},  // 0.07221 today
-    {"stress_02", "duty_factor_error", 0.22},  // 0.1442 today
+    {"stress_02", "duty_factor_error", 0.17},  // 0.108 (h25; 0.1442 when first run)
     {"stress_02", "bridged_visible_share", 0.16},  // 0.1 today
+    // Since h25 a stride is excused only by a warning naming it: right stride 0 is 8 % short
+    // of the truth and nothing names it. Its touchdown was timed by √h from an unobserved
+    // (prior-bridged) frame before the foot came into view (55 ms late; contact_detection.cc
+    // does not yet know which frames were observed).
+    {"stress_02", "silent_bad_strides", 2},  // 1 (h25)
     {"stress_03", "near_leg_missed_share", 0.08},  // 0.053 with learned colour gates (0.05882 before)
-    {"stress_03", "stride_frequency_error", 0.025},  // 0.01662 today
-    {"stress_03", "duty_factor_error", 0.051},  // 0.03395 today
+    {"stress_03", "duty_factor_error", 0.03},  // met: 0.01513 (h25 event rule; 0.03395 before)
     {"stress_04", "near_leg_missed_share", 0.25},  // 0.166 with learned colour gates (0.1717 before)
-    {"stress_04", "duty_factor_error", 0.039},  // 0.02564 today
     {"stress_05", "near_leg_missed_share", 0.17},  // 0.1086 today
     {"stress_06", "near_leg_missed_share", 0.11},  // 0.07085 today
     {"stress_07", "near_leg_missed_share", 0.13},  // 0.086 with learned colour gates (0.09212 before)
@@ -105,9 +108,9 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_09", "bridged_visible_share", 0.24},  // 0.1538 (h22, new meaning)
     {"stress_09", "knee_ankle_rms_deg", 3.1},  // 2.06 (h22: frames no longer hidden)
     {"stress_10", "near_leg_missed_share", 0.13},  // 0.08085 today
-    {"stress_10", "duty_factor_error", 0.091},  // 0.06025 today
+    {"stress_10", "duty_factor_error", 0.053},  // 0.0351 (h25 event rule; 0.06025 before)
     {"stress_11", "near_leg_missed_share", 0.21},  // 0.1345 today
-    {"stress_11", "velocity_error", 0.038},  // 0.02507 today
+    {"stress_11", "velocity_error", 0.036},  // 0.02343 (h25; 0.02507 before)
 };
 
 const Shortfall* FindShortfall(const std::string& scene, const std::string& metric) {
@@ -220,7 +223,9 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
       m.bridged_visible_share = std::max(m.bridged_visible_share, double(bn.first) / bn.second);
   }
 
-  // No stride more than 5 % off without a warning.
+  // No stride more than 5 % off without a warning, and a warning that names that stride
+  // ("stride 2 of leg 'left'", stride_plausibility.cc): a warning about something else (the
+  // floor line, a bridged leg) does not excuse it.
   const Csv strides = ReadCsv(run_dir / "strides.csv");
   for (const auto& r : strides.rows) {
     if (strides.At(r, "status") != "ok") continue;
@@ -228,7 +233,12 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
     const bool off = std::abs(length / double(tg["stride_length_mm"]) - 1) > 0.05 ||
                      std::abs(strides.Number(r, "stride_duration_s") *
                                   double(tg["stride_frequency_hz"]) - 1) > 0.05;
-    m.silent_bad_strides += off && m.warnings == 0;
+    const std::string name =
+        "stride " + strides.At(r, "stride") + " of leg '" + strides.At(r, "leg") + "'";
+    bool named = false;
+    for (const auto& w : s["quality"]["warnings"])
+      named = named || (w.is_string() && w.get<std::string>().find(name) != std::string::npos);
+    m.silent_bad_strides += off && !named;
   }
   return m;
 }

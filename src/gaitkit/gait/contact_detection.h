@@ -9,7 +9,9 @@
 // the foot's height leaves (or rejoins) its stance level: √height extrapolated to zero from
 // the first two frames clear of it (a foot leaves the floor with continuous velocity, so its
 // height grows as the square of the time since lift-off). The speed threshold alone is
-// crossed late when the foot starts slowly (8 ms at the dove's lift-off at 60 fps).
+// crossed late when the foot starts slowly (8 ms at the dove's lift-off at 60 fps). Where
+// the trial's own events show another shape (a foot that lands with vertical speed), they are
+// timed from that shape instead (event_shape_fit.h; `shape_events`), where it applies.
 
 #include <Eigen/Core>
 #include <vector>

@@ -36,23 +36,27 @@ std::string EventsCsv(const GaitAnalysis& a) {
   for (std::size_t l = 0; l < a.legs.size(); ++l) {
     const LegGait& g = a.legs[l];
     const ContactEvents& c = g.contacts;
-    // (time, touchdown?, refined?)
-    std::vector<std::tuple<double, bool, bool>> events;
+    // (time, touchdown?, how it was timed)
+    auto method = [](const std::vector<bool>& shaped, const std::vector<bool>& refined,
+                     std::size_t i) {
+      if (i < shaped.size() && shaped[i]) return "shape_fitted";
+      return i < refined.size() && refined[i] ? "height_refined" : "speed_threshold";
+    };
+    std::vector<std::tuple<double, bool, const char*>> events;
     for (std::size_t i = 0; i < c.touchdown_s.size(); ++i) {
       if (i < g.touchdown_observed.size() && !g.touchdown_observed[i]) continue;
       events.emplace_back(c.touchdown_s[i], true,
-                          i < c.touchdown_refined.size() && c.touchdown_refined[i]);
+                          method(c.touchdown_shaped, c.touchdown_refined, i));
     }
     for (std::size_t i = 0; i < c.liftoff_s.size(); ++i) {
       if (i < g.liftoff_observed.size() && !g.liftoff_observed[i]) continue;
-      events.emplace_back(c.liftoff_s[i], false,
-                          i < c.liftoff_refined.size() && c.liftoff_refined[i]);
+      events.emplace_back(c.liftoff_s[i], false, method(c.liftoff_shaped, c.liftoff_refined, i));
     }
     std::sort(events.begin(), events.end());
-    for (const auto& [t, touchdown, refined] : events) {
+    for (const auto& [t, touchdown, how] : events) {
       const Stride* s = StrideAt(a, static_cast<int>(l), t, touchdown);
       csv.Text(g.name).Text(touchdown ? "touchdown" : "liftoff").Fixed(t, 5);
-      csv.Text(refined ? "height_refined" : "speed_threshold");
+      csv.Text(how);
       s ? csv.Int(s->index) : csv.Empty();
       csv.Text(s ? s->status : "partial").EndRow();
     }

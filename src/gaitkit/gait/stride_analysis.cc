@@ -433,9 +433,12 @@ void StrideCountWarnings(GaitAnalysis* out) {
                                        : "; step lengths come from " +
                                              std::to_string(out->steps.size()) + " step(s)"));
   } else if (out->strides.size() < 2) {
-    out->warnings.push_back(
-        "only 1 whole stride in the clip: the gait values come from that "
-        "stride alone and have no SD");
+    // Named: with no other stride to compare it with, nothing checks it.
+    const Stride& s = out->strides.front();
+    out->warnings.push_back("only 1 whole stride in the clip (stride " + std::to_string(s.index) +
+                            " of leg '" + out->legs[s.leg].name +
+                            "'): the gait values come from that stride alone, have no SD, and "
+                            "no other stride checks it");
   }
 }
 

@@ -121,8 +121,13 @@ void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
   std::vector<double> length, duration;
   for (const Stride& s : possible) length.push_back(s.length_m), duration.push_back(s.duration_s);
   std::vector<Stride> kept;
-  int flagged = 0;
-  double worst = 0;
+  // Each kept stride more than `flag_fraction` off is named in its own warning, so a reader
+  // (and the stress suite's "no stride over 5 % off without a warning") can tell which.
+  auto flag = [&](const Stride& s, double off, const char* from) {
+    warnings->push_back(Describe(legs, s) + " differs from " + from + " by " + Percent(off) +
+                        " in length or duration (over " + Percent(options.flag_fraction) +
+                        "): kept in the means; a variable walk, or a stride to check");
+  };
   if (possible.size() >= 3) {
     const double l0 = Median(length), d0 = Median(duration);
     const double ls = RobustSigma(length), ds = RobustSigma(duration);
@@ -142,7 +147,7 @@ void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
         continue;
       }
       const double off = std::max(el / l0, ed / d0);
-      if (off > options.flag_fraction) ++flagged, worst = std::max(worst, off);
+      if (off > options.flag_fraction) flag(s, off, "the trial's median");
       kept.push_back(s);
     }
   } else {
@@ -151,14 +156,11 @@ void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
       const double off = std::max(std::abs(length[0] - length[1]) / (0.5 * (length[0] + length[1])),
                                   std::abs(duration[0] - duration[1]) /
                                       (0.5 * (duration[0] + duration[1])));
-      if (off > options.flag_fraction) flagged = 2, worst = off;
+      if (off > options.flag_fraction) {
+        flag(possible[0], off, "the trial's other stride");
+        flag(possible[1], off, "the trial's other stride");
+      }
     }
-  }
-  if (flagged > 0) {
-    warnings->push_back(std::to_string(flagged) + " stride(s) differ from the trial's centre by " +
-                        "more than " + Percent(options.flag_fraction) + " in length or duration " +
-                        "(up to " + Percent(worst) + "): a variable walk, or a stride to check " +
-                        "in strides.csv");
   }
   *strides = std::move(kept);
 }

@@ -12,9 +12,11 @@
 //    median away, is kept out ("outlier"). The fraction stops a very regular walk (MAD near
 //    zero) from losing strides that differ by 1 %;
 //  - a kept stride more than `flag_fraction` from the median length or duration is kept but
-//    warned about: no stride can be off by more than 5 % without a warning.
+//    warned about, in a warning that names it ("stride 2 of leg 'left'"): no stride can be
+//    off by more than 5 % without a warning about that stride.
 // With fewer than 3 strides there is no robust centre: two strides that differ by more than
-// `flag_fraction` of their mean are warned about.
+// `flag_fraction` of their mean are each warned about; a lone stride is named in the gait
+// stage's "only 1 whole stride" warning (stride_analysis.cc).
 // Strides across a fall or a stop of the body are kept out (CheckStridesAgainstBody).
 // Steps: a step of zero or negative length (the feet did not pass each other) is refused.
 
