@@ -24,7 +24,13 @@
 // Only a planted foot is refined: a stance whose height spread (robust SD) exceeds
 // `max_stance_sd_fraction` of the clearance is not standing still on a footprint (an
 // ostrich's mtp joint rolls up over its toes through stance), and its events keep the
-// threshold crossing's time.
+// fallback time (contact_detection.cc: √h, or the threshold crossing's).
+//
+// The shape is used only where it applies (otherwise every event of the type keeps its
+// fallback): at least `min_events` events of the type (two touchdowns of two frames each do
+// not identify it: the bundled dove_slow's left foot), and an F test at 1 % must reject the
+// fallback times held under the same shape family, with the noise from the free fit's own
+// residuals (a fitted foot's stance is stiller than its swing).
 
 #include <vector>
 
