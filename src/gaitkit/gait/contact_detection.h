@@ -9,7 +9,9 @@
 // the foot's height leaves (or rejoins) its stance level: √height extrapolated to zero from
 // the first two frames clear of it (a foot leaves the floor with continuous velocity, so its
 // height grows as the square of the time since lift-off). The speed threshold alone is
-// crossed late when the foot starts slowly (8 ms at the dove's lift-off at 60 fps).
+// crossed late when the foot starts slowly (8 ms at the dove's lift-off at 60 fps). Where
+// the trial's own events show another shape (a foot that lands with vertical speed), they are
+// timed from that shape instead (event_shape_fit.h; `shape_events`), where it applies.
 
 #include <Eigen/Core>
 #include <vector>
@@ -37,6 +39,9 @@ struct ContactOptions {
   // counting a frame as clear of that level above max(4 × its noise, this).
   bool refine_events = true;
   double refine_min_height_m = 0.2e-3;
+  // Where the trial's own event shape describes an event's frames, time it from that shape
+  // instead (event_shape_fit.h: one rule for every swing profile); √h elsewhere.
+  bool shape_events = true;
   void Check() const;
 };
 
@@ -52,6 +57,8 @@ struct ContactEvents {
   // speed threshold's crossing stands (the refinement had too short a stance or its result
   // fell outside the frames around the change).
   std::vector<bool> touchdown_refined, liftoff_refined;
+  // Of those, the ones the trial's event shape timed (the rest: √h, or the threshold).
+  std::vector<bool> touchdown_shaped, liftoff_shaped;
 };
 
 // `time_s` evenly spaced; `foot_m` the foot point per frame. Throws Error for fewer than 5
