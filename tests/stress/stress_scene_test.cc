@@ -9,6 +9,7 @@
 // confidence calibration over all scenes from the files each scene leaves in DIR.
 // GAITKIT_STRESS_WORK=DIR keeps a scene's video, truth and run in DIR/<scene>; --scenes-dir
 // DIR reads scenes from elsewhere (the confidence calibration's own: generate_scenes.py --seed).
+// GAITKIT_STRESS_REUSE=1 as well reuses the scene's video and truth already in DIR/<scene>.
 //
 // Targets asserted on every scene (the issue's):
 //   - no point with confidence >= 0.5 more than 3 px from the truth;
@@ -63,7 +64,14 @@ TEST(StressScene, MeetsTheIssueTargets) {
   const char* keep = std::getenv("GAITKIT_STRESS_WORK");
   const fs::path work =
       keep ? fs::path(keep) / g_scene : gaitkit::testing::TempDir("stress_" + g_scene);
-  if (keep) fs::remove_all(work);
+  // GAITKIT_STRESS_REUSE=1 (with GAITKIT_STRESS_WORK) keeps a scene already rendered there:
+  // the render does not depend on the tracker or fit, so a change to those is measured
+  // without rendering again.
+  const char* reuse_env = std::getenv("GAITKIT_STRESS_REUSE");
+  const bool reuse = keep && reuse_env && std::string(reuse_env) == "1" &&
+                     fs::exists(work / "scene" / "video.mp4");
+  if (keep && !reuse) fs::remove_all(work);
+  if (reuse) fs::remove_all(work / "run");
   fs::create_directories(work);
   const fs::path result_file = fs::path(g_results) / (g_scene + ".json");
   if (!g_results.empty()) {
@@ -72,9 +80,11 @@ TEST(StressScene, MeetsTheIssueTargets) {
   }
 
   const fs::path data = work / "scene";
-  const auto synth =
-      Gaitkit("synth --scene " + (scene_dir / "scene.yaml").string() + " -o " + data.string());
-  ASSERT_EQ(synth.code, 0) << synth.out;
+  if (!reuse) {
+    const auto synth =
+        Gaitkit("synth --scene " + (scene_dir / "scene.yaml").string() + " -o " + data.string());
+    ASSERT_EQ(synth.code, 0) << synth.out;
+  }
 
   // The true camera and plane, as the calibration files a user would have.
   const nlohmann::json truth = ReadJson(data / "truth.json");

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
+#include <utility>
 
 #include "gaitkit/util/error.h"
 
@@ -11,9 +13,24 @@ namespace gaitkit {
 namespace {
 
 // Completeness thresholds (see DetectColorBlobs): full credit at or beyond the "whole" value,
-// none at the "none" value, linear between.
-constexpr double kMinorRatioWhole = 0.95, kMinorRatioNone = 0.7;
-constexpr double kAsymmetryWhole = 0.14, kAsymmetryNone = 0.22;
+// none at the "none" value, linear between. Measured on the twelve scenes drawn by
+// tests/stress/generate_scenes.py --seed 99 (not the suite's seed 12), from the blob nearest
+// each marker's true centre: wholly visible dots (8984) have a minor-axis ratio of 0.85 or
+// more (5th percentile 0.88) and a colour mass of 0.8 or more of a disc's area (5th
+// percentile 0.83; a blurred dot keeps its mass); dots cut by an occluder whose centroid lies
+// beyond 2 px have a ratio of 0.60 (median) and a mass of 0.46 (median). The asymmetry of a
+// whole dot grows as it gets smaller (the pixel grid and H.264's halved chroma): its 95th
+// percentile is 0.05 + 1.4 / diameter in px (0.13-0.33 over 13-5 px dots), so the fixed 0.14 /
+// 0.22 of the 7-14 px dove samples gave every third 5-7 px dot a confidence under 0.5.
+constexpr double kMinorRatioWhole = 0.85, kMinorRatioNone = 0.6;
+constexpr double kMassRatioWhole = 0.8, kMassRatioNone = 0.45;
+constexpr double kAsymmetryWholeBase = 0.05, kAsymmetryWholePx = 1.4, kAsymmetryGap = 0.08;
+constexpr double kUnknownDiameterPx = 6;  // a dot of radius 3 px when the size is not known
+
+// Full credit at or beyond `whole`, none at `none`, linear between (either order).
+double Credit(double value, double none, double whole) {
+  return std::clamp((value - none) / (whole - none), 0.0, 1.0);
+}
 
 // Hue distance on the 0-180 circle.
 double HueDistance(double a, double b) {
@@ -21,8 +38,8 @@ double HueDistance(double a, double b) {
   return std::min(d, 180.0 - d);
 }
 
-// The standard deviation of the weight along its narrowest axis, about `centre`.
-double MinorAxisSd(const cv::Mat1f& weight, const Eigen::Vector2d& centre) {
+// The standard deviations of the weight along its narrowest and widest axes, about `centre`.
+std::pair<double, double> AxisSds(const cv::Mat1f& weight, const Eigen::Vector2d& centre) {
   double sw = 0, sxx = 0, syy = 0, sxy = 0;
   for (int y = 0; y < weight.rows; ++y) {
     for (int x = 0; x < weight.cols; ++x) {
@@ -30,10 +47,10 @@ double MinorAxisSd(const cv::Mat1f& weight, const Eigen::Vector2d& centre) {
       sw += w, sxx += w * dx * dx, syy += w * dy * dy, sxy += w * dx * dy;
     }
   }
-  if (sw <= 0) return 0;
+  if (sw <= 0) return {0.0, 0.0};
   const double a = sxx / sw, b = syy / sw, c = sxy / sw;
   const double half_gap = std::sqrt(std::max(0.0, 0.25 * (a - b) * (a - b) + c * c));
-  return std::sqrt(std::max(0.0, 0.5 * (a + b) - half_gap));
+  return {std::sqrt(std::max(0.0, 0.5 * (a + b) - half_gap)), std::sqrt(0.5 * (a + b) + half_gap)};
 }
 
 // The share of the weight that does not match its reflection through `centre` (bilinear, zero
@@ -195,21 +212,27 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     blob.area_px = area;
     blob.circularity = circularity;
     const Eigen::Vector2d centre_in_box(sx / sw - grown.x, sy / sw - grown.y);
-    blob.minor_sd_px = MinorAxisSd(weight, centre_in_box);
+    std::tie(blob.minor_sd_px, blob.major_sd_px) = AxisSds(weight, centre_in_box);
+    blob.colour_mass_px = sw;
+    blob.core_saturation = s_hi;
     blob.asymmetry = PointAsymmetry(weight, centre_in_box, sw);
     // Completeness: a partly hidden disc is narrower across its cut than a whole one (a blurred
-    // disc keeps its width across the motion) and lopsided about its centroid (a whole or
-    // blurred disc is point-symmetric). Thresholds are from the dove samples: wholly visible
-    // dots have a minor-axis ratio of 0.86-1.08 and an asymmetry of 0.04-0.15 (5th-95th
-    // percentiles); dots cut to 60-80 % have ratios of 0.6-0.8 and asymmetries of 0.13-0.23.
-    double completeness = std::clamp(
-        (kAsymmetryNone - blob.asymmetry) / (kAsymmetryNone - kAsymmetryWhole), 0.0, 1.0);
+    // disc keeps its width across the motion), lopsided about its centroid (a whole or blurred
+    // disc is point-symmetric) and lighter (less colour mass than a disc's area; a blurred disc
+    // spreads its colour but keeps its mass). Thresholds: see kMinorRatioWhole.
+    const double diameter_px = options.expected_area_px > 0
+                                   ? 2 * std::sqrt(options.expected_area_px / std::numbers::pi)
+                                   : kUnknownDiameterPx;
+    const double asymmetry_whole = kAsymmetryWholeBase + kAsymmetryWholePx / diameter_px;
+    double completeness =
+        Credit(blob.asymmetry, asymmetry_whole + kAsymmetryGap, asymmetry_whole);
     if (options.expected_area_px > 0) {
       // A disc of radius R has a standard deviation of R/2 along any axis.
-      const double expected_sd = 0.5 * std::sqrt(options.expected_area_px / std::numbers::pi);
+      const double expected_sd = 0.25 * diameter_px;
       blob.minor_ratio = blob.minor_sd_px / expected_sd;
-      completeness *= std::clamp(
-          (blob.minor_ratio - kMinorRatioNone) / (kMinorRatioWhole - kMinorRatioNone), 0.0, 1.0);
+      completeness *= Credit(blob.minor_ratio, kMinorRatioNone, kMinorRatioWhole);
+      completeness *=
+          Credit(blob.colour_mass_px / options.expected_area_px, kMassRatioNone, kMassRatioWhole);
     }
     blob.completeness = completeness;
     blob.confidence = ConfidenceWithin2Px(completeness, options.expected_area_px, s_hi);

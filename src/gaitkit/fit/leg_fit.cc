@@ -60,6 +60,8 @@ void LegFitOptions::Check() const {
   gaitkit::Check(marker_sigma_m > 0 && huber_m > 0 && angle_jerk_sigma_rad_s3 > 0 &&
                      hip_accel_sigma_m_s2 > 0 && segment_angle_sigma_rad > 0 && max_iterations > 0,
                  "fit options: every sigma, the Huber scale and max_iterations must be > 0");
+  gaitkit::Check(doubtful_admit_m > 0 && doubtful_confidence >= 0 && doubtful_confidence <= 1,
+                 "fit options: doubtful_admit_m must be > 0 and doubtful_confidence in [0, 1]");
 }
 
 namespace {
@@ -665,6 +667,46 @@ std::vector<bool> GrossErrorsInTime(const std::vector<MarkerObservation>& marker
   return gross;
 }
 
+// A point the tracker doubts: below the options' confidence (NaN: the source gave none).
+bool Doubtful(const MarkerObservation& m, const LegFitOptions& options) {
+  return std::isfinite(m.confidence) && m.confidence < options.doubtful_confidence;
+}
+
+// Per marker of `obs`: a doubtful point that the fit on every other (not doubtful) point
+// contradicts, i.e. puts the marker further than doubtful_admit_m from it. The check needs that
+// other fit to rest on something: with no confident point on the leg, nothing is refused.
+std::vector<bool> RefusedDoubtful(const DhChain& chain, const LegObservations& obs,
+                                  const LegFitOptions& options) {
+  std::vector<bool> refused(obs.markers.size(), false);
+  LegObservations confident = obs;
+  confident.markers.clear();
+  bool any_doubtful = false;
+  for (const MarkerObservation& m : obs.markers) {
+    if (Doubtful(m, options)) {
+      any_doubtful = true;
+    } else {
+      confident.markers.push_back(m);
+    }
+  }
+  if (!any_doubtful || confident.markers.empty()) return refused;
+  LegFitOptions quick = options;
+  quick.compute_angle_sd = false;  // only the pose is read
+  const LegFitResult a = FitScreened(chain, confident, quick);
+  const PlanarLeg leg = PlanarLeg::FromChain(chain);
+  const PlanarLegFrames frames = PlanarLegFrames::FromChain(chain);
+  for (std::size_t i = 0; i < obs.markers.size(); ++i) {
+    const MarkerObservation& m = obs.markers[i];
+    if (!Doubtful(m, options)) continue;
+    double x, y, angle;
+    PlanarFrame(leg, frames, m.chain_frame, a.link_lengths_m.data(), a.q[m.frame].data(), &x, &y,
+                &angle);
+    const Eigen::Vector2d predicted =
+        a.hip_m[m.frame] + Eigen::Vector2d(x, y) + Eigen::Rotation2Dd(angle) * m.offset_m;
+    refused[i] = (predicted - m.position_m).norm() > options.doubtful_admit_m;
+  }
+  return refused;
+}
+
 }  // namespace
 
 LegFitResult FitLeg(const DhChain& chain, const LegObservations& obs,
@@ -675,8 +717,29 @@ LegFitResult FitLeg(const DhChain& chain, const LegObservations& obs,
       std::all_of(obs.markers.begin(), obs.markers.end(),
                   [&](const MarkerObservation& m) { return m.frame >= 0 && m.frame < n; });
   // Bad input, too short a trial, or nothing to screen: FitScreened says what is wrong.
-  if (!options.reject_gross_errors || n < 5 || !frames_ok) return FitScreened(chain, obs, options);
-  const std::vector<bool> gross = GrossErrorsInTime(obs.markers, n, options.huber_m);
+  if ((!options.reject_gross_errors && !options.check_doubtful_points) || n < 5 || !frames_ok)
+    return FitScreened(chain, obs, options);
+  std::vector<bool> gross = options.reject_gross_errors
+                                ? GrossErrorsInTime(obs.markers, n, options.huber_m)
+                                : std::vector<bool>(obs.markers.size(), false);
+  // Doubtful points are vetted against the fit on the others (after the screen in time, so a
+  // gross error among the confident points does not bend that fit).
+  std::vector<bool> refused(obs.markers.size(), false);
+  if (options.check_doubtful_points) {
+    LegObservations timely = obs;
+    timely.markers.clear();
+    std::vector<int> timely_index;
+    for (std::size_t i = 0; i < obs.markers.size(); ++i) {
+      if (!gross[i])
+        timely.markers.push_back(obs.markers[i]), timely_index.push_back(static_cast<int>(i));
+    }
+    if (!timely.markers.empty()) {
+      const std::vector<bool> r = RefusedDoubtful(chain, timely, options);
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        if (r[k]) refused[timely_index[k]] = true, gross[timely_index[k]] = true;
+      }
+    }
+  }
   LegObservations screened = obs;
   screened.markers.clear();
   std::vector<int> index;  // screened marker → obs marker
@@ -693,6 +756,9 @@ LegFitResult FitLeg(const DhChain& chain, const LegObservations& obs,
     if (!gross[i]) continue;
     rejected.push_back(static_cast<int>(i));
     frames.push_back(obs.markers[i].frame);
+  }
+  for (std::size_t i = 0; i < obs.markers.size(); ++i) {
+    if (refused[i]) result.refused_doubtful_markers.push_back(static_cast<int>(i));
   }
   std::sort(rejected.begin(), rejected.end());
   std::sort(frames.begin(), frames.end());

@@ -24,6 +24,9 @@ struct MarkerObservation {
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();    // in that frame's X-Y
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // measured, sagittal frame
   double sigma_m = 0;                                    // 0: the options' marker_sigma_m
+  // The tracker's confidence: the probability that the point lies within 2 px of the marker
+  // (track/color_marker_tracker.h); NaN when the source gives none (trusted as 1).
+  double confidence = 1;
 };
 
 struct SegmentAngleObservation {
@@ -55,6 +58,15 @@ struct LegFitOptions {
   // Drop markers whose residual after a first solve exceeds kGrossErrorSigmas times the
   // residuals' robust spread (and kGrossErrorHubers Huber scales), then solve again.
   bool reject_gross_errors = true;
+  // Doubtful points (issue 12: no fit built on a doubtful point). A marker reported with a
+  // confidence below `doubtful_confidence` may be a wrong blob (stress_09: a far hip placed on
+  // the floor, confidence 0); with a free hip and a missing knee the fit can bend the leg to
+  // reach it, so its own residual stays small and the gross-error screen does not see it. It is
+  // admitted only when a fit on the other points, without any doubtful one, puts the marker
+  // within `doubtful_admit_m` of it (see DoubtfulAdmitCutoff in leg_fit.cc for the size).
+  bool check_doubtful_points = true;
+  double doubtful_confidence = 0.5;
+  double doubtful_admit_m = 8e-3;
   int max_iterations = 200;
   void Check() const;
 };
@@ -95,6 +107,8 @@ struct LegFitResult {
   double rms_m = 0;                     // over all marker residuals
   int num_markers = 0;                  // marker residuals in rms_m (the kept ones)
   std::vector<int> rejected_markers;    // indices into the observations' markers: gross errors
+  // ... of which doubtful points (low confidence) that the fit on the others contradicted.
+  std::vector<int> refused_doubtful_markers;
   double residual_median_m = 0;         // median of the per-frame residuals
   // Frames with a rejected marker, or a residual > kHighResidualFactor × median.
   std::vector<int> high_residual_frames;

@@ -112,8 +112,14 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       m.chain_frame = spec.frame;
       m.offset_m = spec.offset_m;
       m.position_m = Eigen::Vector2d(sign * r.x_mm, r.y_mm) * kMmToM;
+      m.confidence = r.confidence;
       obs.markers.push_back(m);
-      if (spec.frame <= hip_frame && spec.offset_m.isZero()) own_hip[r.frame] = true;
+      // A doubtful own hip (low confidence, leg_fit.h) may be refused by the fit: the other
+      // leg's hip stands in beside it.
+      if (spec.frame <= hip_frame && spec.offset_m.isZero() &&
+          !(std::isfinite(r.confidence) && r.confidence < options.doubtful_confidence &&
+            options.check_doubtful_points))
+        own_hip[r.frame] = true;
     }
     Check(!obs.markers.empty(),
           "markers: leg '" + leg.name +
@@ -131,6 +137,7 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       m.chain_frame = hip_frame;
       m.position_m = Eigen::Vector2d(sign * r.x_mm, r.y_mm) * kMmToM;
       m.sigma_m = kOtherHipSigmaM;
+      m.confidence = r.confidence;
       obs.markers.push_back(m);
       own_hip[r.frame] = true;
     }
@@ -153,6 +160,7 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       m.position_m = Eigen::Vector2d(sign * r.x_mm, r.y_mm) * kMmToM -
                      Eigen::Rotation2Dd(pitch_rad) * spec.offset_m;
       m.sigma_m = kOtherHipSigmaM;
+      m.confidence = r.confidence;
       obs.markers.push_back(m);
     }
     out.legs.push_back(FitLeg(model.chain, obs, options));

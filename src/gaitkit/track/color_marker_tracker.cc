@@ -44,6 +44,38 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
   const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
   blob_options_.max_area_px = 4 * area + diameter_px * max_step_px;
   blob_options_.min_circularity = 0.35;
+  PelvisPartners();
+}
+
+// The hips: a joint-centre marker (no offset) linked to the next chain frame and to no earlier
+// one, i.e. the first linked joint of its leg; two such on different legs at the same chain
+// frame are one pelvis seen from two sides. In the rendered scenes (24 of them, seeds 12 and
+// 99) the two hips lie at most 0.53 of a femur apart in the image (the depth between the legs
+// seen in perspective), so one femur (about twice that) bounds them.
+void ColorMarkerTracker::PelvisPartners() {
+  const std::size_t n = markers_.size();
+  pelvis_partner_.assign(n, -1);
+  pelvis_max_px_.assign(n, 0);
+  std::vector<double> femur_px(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!markers_[i].offset_m.isZero()) continue;
+    bool proximal_link = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (link_px_[i][k] <= 0) continue;
+      if (markers_[k].frame == markers_[i].frame + 1) femur_px[i] = link_px_[i][k];
+      if (markers_[k].frame < markers_[i].frame) proximal_link = true;
+    }
+    if (proximal_link) femur_px[i] = 0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j || femur_px[i] <= 0 || femur_px[j] <= 0 || markers_[i].leg == markers_[j].leg ||
+          markers_[i].frame != markers_[j].frame)
+        continue;
+      pelvis_partner_[i] = static_cast<int>(j);
+      pelvis_max_px_[i] = std::max(femur_px[i], femur_px[j]);
+    }
+  }
 }
 
 namespace {
@@ -160,6 +192,16 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
           if (link_px_[i][j] <= 0 || !out[j].visible) continue;
           const double d = (b.centre_px - out[j].pixel).norm();
           consistent = std::abs(d - link_px_[i][j]) <= options_.link_tolerance * link_px_[i][j];
+        }
+        // One pelvis: the other leg's hip, placed this frame or else seen in the last one.
+        if (const int j = pelvis_partner_[i]; j >= 0) {
+          const std::size_t pj = static_cast<std::size_t>(j);
+          if (pj < i && out[pj].visible) {
+            consistent = (b.centre_px - out[pj].pixel).norm() <= pelvis_max_px_[i];
+          } else if (pj > i && states_[pj].last && states_[pj].missed == 0) {
+            consistent =
+                (b.centre_px - *states_[pj].last).norm() <= pelvis_max_px_[i] + max_step_px;
+          }
         }
         if (!consistent) continue;
         const double score = prediction ? (b.centre_px - *prediction).norm() : -b.confidence;

@@ -12,7 +12,10 @@
 // the frame is ambiguous and the marker not visible (issue 12: no confident wrong point).
 // Two markers placed on one blob are resolved jointly: the one that followed its own motion
 // keeps it (ResolveSharedBlobs). A blob's size gate allows for the smear of one frame's
-// maximal step. Confidence (TrackedMarker::confidence) is ColorBlob::confidence: the
+// maximal step. The two legs' hip markers sit on one pelvis: a hip candidate further than a
+// femur from the other hip (placed this frame, or seen last frame) is refused (stress_09: a
+// hidden far hip was otherwise picked up on a yellowish feeder post, 240 px from the near hip,
+// and followed for seven frames). Confidence (TrackedMarker::confidence) is ColorBlob::confidence: the
 // probability that the reported centre is within 2 px of the marker's true centre.
 
 #include <Eigen/Core>
@@ -77,8 +80,13 @@ class ColorMarkerTracker {
   std::vector<int> ambiguous_frames_;
   std::vector<int> shared_blob_frames_;
   double diameter_px_ = 0;
+  // Per marker: the other leg's hip when this is a hip (one pelvis, see PelvisPartners), and
+  // the furthest the two may lie apart in the image; -1 when it has none.
+  std::vector<int> pelvis_partner_;
+  std::vector<double> pelvis_max_px_;
   cv::Mat hsv_;
 
+  void PelvisPartners();
   void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
   bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
                  const ColorBlob& best, double best_score) const;
