@@ -132,6 +132,43 @@ TEST(LegFitTest, OutliersDegradeGracefully) {
   EXPECT_LT(AngleRmsDeg(r, t, 1, false), 1.5);
 }
 
+// Issue 12 (stress_00, stress_09): a doubtful point (confidence below 0.5) far off, in frames
+// where the knee is hidden. The hip is free per frame, so the fit can bend the knee to reach
+// it and keep the residual small; vetted against the fit on the confident points it is refused,
+// and the knee keeps the gap bound of RecoversLengthsAndAnglesAcrossAGap (3° RMS). Genuine
+// doubtful points (the ankle at confidence 0.3 on every 5th frame, within the noise) are kept.
+TEST(LegFitTest, DoubtfulPointsDoNotBendTheLeg) {
+  const DhChain truth = ChainWithLengths(0.0438, 0.0617, 0.0329);
+  Trial t = MakeTrial(truth, 0.3e-3, 0.5, 0.1, 0.0, 6, {3});
+  int wrong = 0;
+  std::vector<int> genuine;
+  for (std::size_t i = 0; i < t.obs.markers.size(); ++i) {
+    MarkerObservation& m = t.obs.markers[i];
+    if (m.chain_frame == 2 && t.in_gap[m.frame]) {
+      m.position_m += Eigen::Vector2d(0.01, -0.04);  // a blob on the floor, 41 mm off
+      m.confidence = 0;
+      ++wrong;
+    } else if (m.chain_frame == 4 && m.frame % 5 == 0 && !t.in_gap[m.frame]) {
+      m.confidence = 0.3;
+      genuine.push_back(static_cast<int>(i));
+    }
+  }
+  ASSERT_EQ(wrong, 6);
+  const LegFitResult r = FitLeg(truth, t.obs, LegFitOptions{});
+  EXPECT_EQ(r.refused_doubtful_markers.size(), 6u);
+  for (int i : genuine) {
+    EXPECT_FALSE(std::count(r.refused_doubtful_markers.begin(), r.refused_doubtful_markers.end(), i))
+        << "genuine doubtful point " << i << " refused";
+  }
+  EXPECT_LT(AngleRmsDeg(r, t, 1, true), 3.0);
+  EXPECT_LT(AngleRmsDeg(r, t, 2, true), 3.0);
+  // Without the check the same points bend the leg well past that bound.
+  LegFitOptions unchecked;
+  unchecked.check_doubtful_points = false;
+  const LegFitResult u = FitLeg(truth, t.obs, unchecked);
+  EXPECT_GT(std::max(AngleRmsDeg(u, t, 1, true), AngleRmsDeg(u, t, 2, true)), 3.0);
+}
+
 TEST(LegFitTest, RefusesWhatItCannotFit) {
   const DhChain chain = ChainWithLengths(0.0438, 0.0617, 0.0329);
   LegObservations empty;

@@ -74,39 +74,41 @@ struct Shortfall {
   double bound;
 };
 constexpr Shortfall kShortfalls[] = {
-    {"stress_00", "near_leg_missed_share", 0.31},  // 0.201 with learned colour gates (0.2078 before)
+    {"stress_00", "near_leg_missed_share", 0.039},  // 0.026 (h26: size-scaled confidence; 0.201 before)
     {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
     {"stress_00", "duty_factor_error", 0.13},  // 0.08238 today
     // "bridged" = pose not determined (fit/pose_determination.h): stress_00 now 0, so its
-    // entry is gone; the frames it no longer hides expose one silent wrong angle: an
-    // unconfirmed hip_R (confidence 0.49, 72 mm off) with the knee missing bends the knee 59°.
-    {"stress_00", "knee_ankle_rms_deg", 15},  // 9.52 (h22, one frame)
-    {"stress_01", "near_leg_missed_share", 0.49},  // 0.324 with learned colour gates (0.3557 before)
+    // entry is gone. Its knee_ankle_rms_deg entry (9.52: an unconfirmed hip_R 72 mm off bent the
+    // knee 59°) is gone too: doubtful points are vetted before the fit (h26), 0.49 now.
+    {"stress_01", "near_leg_missed_share", 0.078},  // 0.0514 (h26; 0.324 before)
     {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
-    {"stress_01", "bridged_visible_share", 0.17},  // 0.1071 (h22, new meaning)
-    {"stress_02", "near_leg_missed_share", 0.11},  // 0.06977 today
+    {"stress_01", "bridged_visible_share", 0.11},  // 0.0714 (h26; 0.1071 h22)
+    {"stress_02", "near_leg_missed_share", 0.07},  // 0.0465 (h26; 0.06977 before)
+    // One far-leg ankle moving 94 px a frame at 30 fps, whole in shape (unelongated, colour
+    // mass 0.76 of a dot) but 4.5 px off: given 0 before only because the fixed asymmetry
+    // allowance failed every small dot, 0.77 now (h26). Error grows with speed beyond 25 px a
+    // frame (seed-99 scenes: 4 % beyond 2 px there, none below); not yet in the confidence.
+    {"stress_02", "confident_wrong_points", 3},  // 1 (h26)
     {"stress_02", "stride_frequency_error", 0.11},  // 0.07221 today
     {"stress_02", "duty_factor_error", 0.22},  // 0.1442 today
-    {"stress_02", "bridged_visible_share", 0.16},  // 0.1 today
-    {"stress_03", "near_leg_missed_share", 0.08},  // 0.053 with learned colour gates (0.05882 before)
+    {"stress_02", "bridged_visible_share", 0.15},  // 0.1 today
     {"stress_03", "stride_frequency_error", 0.025},  // 0.01662 today
     {"stress_03", "duty_factor_error", 0.051},  // 0.03395 today
-    {"stress_04", "near_leg_missed_share", 0.25},  // 0.166 with learned colour gates (0.1717 before)
+    {"stress_04", "near_leg_missed_share", 0.034},  // 0.0222 (h26; 0.166 before)
     {"stress_04", "duty_factor_error", 0.039},  // 0.02564 today
-    {"stress_05", "near_leg_missed_share", 0.17},  // 0.1086 today
-    {"stress_06", "near_leg_missed_share", 0.11},  // 0.07085 today
-    {"stress_07", "near_leg_missed_share", 0.13},  // 0.086 with learned colour gates (0.09212 before)
-    {"stress_07", "bridged_visible_share", 0.29},  // 0.1867 (h22, new meaning)
-    {"stress_08", "near_leg_missed_share", 0.17},  // 0.108 with learned colour gates (0.1404 before)
-    {"stress_08", "bridged_visible_share", 0.25},  // 0.1631 (h22, new meaning)
+    {"stress_05", "near_leg_missed_share", 0.035},  // 0.0232 (h26; 0.1086 before)
+    {"stress_07", "near_leg_missed_share", 0.063},  // 0.0418 (h26: no opening on < 6 px dots; 0.086 before)
+    {"stress_07", "bridged_visible_share", 0.15},  // 0.0954 (h26; 0.1867 h22)
+    {"stress_08", "near_leg_missed_share", 0.14},  // 0.0908 (h26; 0.108 before)
+    {"stress_08", "bridged_visible_share", 0.19},  // 0.1206 (h26; 0.1631 h22)
     {"stress_09", "confident_wrong_points", 5},  // 3 today
-    {"stress_09", "near_leg_missed_share", 0.39},  // 0.256 today
+    {"stress_09", "near_leg_missed_share", 0.15},  // 0.0966 (h26; 0.256 before)
     {"stress_09", "no_strides", 1},  // 1 today
-    {"stress_09", "bridged_visible_share", 0.24},  // 0.1538 (h22, new meaning)
-    {"stress_09", "knee_ankle_rms_deg", 3.1},  // 2.06 (h22: frames no longer hidden)
-    {"stress_10", "near_leg_missed_share", 0.13},  // 0.08085 today
+    {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
+    // stress_09's knee_ankle_rms_deg entry (2.06) is gone: 0.94 with doubtful points vetted and
+    // the one-pelvis gate on the far hip (h26).
+    {"stress_10", "near_leg_missed_share", 0.09},  // 0.0596 (h26; 0.08085 before)
     {"stress_10", "duty_factor_error", 0.091},  // 0.06025 today
-    {"stress_11", "near_leg_missed_share", 0.21},  // 0.1345 today
     {"stress_11", "velocity_error", 0.038},  // 0.02507 today
 };
 

@@ -62,9 +62,9 @@ TEST(StressSummary, TableAndConfidenceCalibration) {
               100 * given_share, wholly);
   // Known shortfalls of the calibration (issue 12, part 2 only partly done): the bounds guarded.
   constexpr double kConfidentWithinTarget = 0.99, kConfidentWithinGuard = 0.99;
-  // 83 % of the wholly visible markers get >= 0.5 on the suite today (85 % on the seed-99
-  // calibration scenes): the guard is 0.75, about half the miss again.
-  constexpr double kGivenTarget = 0.95, kGivenGuard = 0.75;
+  // 93.4 % of the wholly visible markers get >= 0.5 on the suite (96.5 % on the seed-99
+  // calibration scenes; 83 % before h26's size-scaled completeness): the guard is 0.9.
+  constexpr double kGivenTarget = 0.95, kGivenGuard = 0.9;
   if (confident_share < kConfidentWithinTarget)
     std::printf("KNOWN SHORTFALL (issue 12): all confident_within_2px = %.4f (target 0.99)\n",
                 confident_share);

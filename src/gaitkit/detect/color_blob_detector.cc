@@ -174,9 +174,13 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     const cv::Rect grown = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) &
                            cv::Rect(0, 0, view.cols, view.rows);
     std::vector<double> core_sat;
+    double hue_c = 0, hue_s = 0;  // the hue circle's mean direction
     for (int y = box.y; y < box.y + box.height; ++y) {
       for (int x = box.x; x < box.x + box.width; ++x) {
-        if (labels.at<int>(y, x) == label) core_sat.push_back(view.at<cv::Vec3b>(y, x)[1]);
+        if (labels.at<int>(y, x) != label) continue;
+        const cv::Vec3b p = view.at<cv::Vec3b>(y, x);
+        core_sat.push_back(p[1]);
+        hue_c += std::cos(p[0] * std::numbers::pi / 90), hue_s += std::sin(p[0] * std::numbers::pi / 90);
       }
     }
     std::nth_element(core_sat.begin(), core_sat.begin() + core_sat.size() / 2, core_sat.end());
@@ -215,6 +219,7 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     std::tie(blob.minor_sd_px, blob.major_sd_px) = AxisSds(weight, centre_in_box);
     blob.colour_mass_px = sw;
     blob.core_saturation = s_hi;
+    blob.mean_hue = std::fmod(std::atan2(hue_s, hue_c) * 90 / std::numbers::pi + 180, 180.0);
     blob.asymmetry = PointAsymmetry(weight, centre_in_box, sw);
     // Completeness: a partly hidden disc is narrower across its cut than a whole one (a blurred
     // disc keeps its width across the motion), lopsided about its centroid (a whole or blurred

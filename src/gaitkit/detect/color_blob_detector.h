@@ -36,6 +36,7 @@ struct ColorBlob {
   double major_sd_px = 0;  // and along its widest (a smear lengthens it)
   double colour_mass_px = 0;   // the colour weights' sum: about the dot's area, smeared or not
   double core_saturation = 0;  // the median saturation of the blob's pixels
+  double mean_hue = 0;         // their circular mean hue (OpenCV's 0-180)
   double minor_ratio = 0;  // minor_sd_px ÷ that of a whole disc of the expected area (0: unknown)
   double asymmetry = 0;    // share of the colour not matched by its point reflection
   // 0-1, from minor_ratio and asymmetry: 1 for a whole (or motion-blurred) dot, falling to 0

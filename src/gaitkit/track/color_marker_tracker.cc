@@ -14,6 +14,11 @@ void ColorTrackerOptions::Check() const {
                  "tracker: window, gate, link tolerance, fps and max speed must be > 0");
 }
 
+namespace {
+// Dots narrower than this (px) are thresholded without the opening (see the constructor).
+constexpr double kNoOpeningBelowPx = 6;
+}  // namespace
+
 ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
                                        std::vector<std::vector<double>> link_lengths_m,
                                        const ColorTrackerOptions& options)
@@ -44,6 +49,14 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
   const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
   blob_options_.max_area_px = 4 * area + diameter_px * max_step_px;
   blob_options_.min_circularity = 0.35;
+  // A dot under 6 px across thresholds to a blob 2-4 px wide (H.264 halves the chroma), which
+  // the 3 × 3 opening erases: on the 4.5-4.9 px dots of the seed-12 scenes it removed 5-12 % of
+  // the wholly visible ones. Without it, specks of the marker's colour survive, so the area
+  // gate rises to 0.4 of a dot (6-8 px; whole dots there threshold to 8 px or more in 99 %).
+  if (diameter_px < kNoOpeningBelowPx) {
+    blob_options_.opening_px = 0;
+    blob_options_.min_area_px = std::max(4.0, 0.4 * area);
+  }
   PelvisPartners();
 }
 
@@ -193,6 +206,10 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
           const double d = (b.centre_px - out[j].pixel).norm();
           consistent = std::abs(d - link_px_[i][j]) <= options_.link_tolerance * link_px_[i][j];
         }
+        // Colours assigned jointly: a blob whose hue lies nearer another marker's colour is
+        // that marker's (or a blend at its rim), not this one's (seed-99 scene 9: a hidden
+        // red ankle followed a magenta foot's blob 130 px off for eight frames).
+        if (NearerOtherColour(i, b)) continue;
         // One pelvis: the other leg's hip, placed this frame or else seen in the last one.
         if (const int j = pelvis_partner_[i]; j >= 0) {
           const std::size_t pj = static_cast<std::size_t>(j);
@@ -235,7 +252,45 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     }
   }
   ResolveSharedBlobs(&out, predicted);
+  ResolveLinkConflicts(&out);
   return out;
+}
+
+bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob) const {
+  auto distance = [&](std::size_t k) {
+    const double d = std::abs(blob.mean_hue - markers_[k].color->hue);
+    return std::min(d, 180.0 - d);
+  };
+  const double own = distance(i);
+  for (std::size_t k = 0; k < markers_.size(); ++k) {
+    if (k != i && distance(k) < own) return true;
+  }
+  return false;
+}
+
+// A marker is checked while it is placed only against the neighbours placed before it (see
+// Track); a later one (a knee against its ankle) is checked here. Two neighbours on one rigid
+// segment at the wrong distance cannot both be right: the one followed for fewer frames is
+// dropped (stress_08: a hidden far knee picked up on a speck 200 px from its leg, and followed
+// by its own motion while its hip stayed hidden). A tie drops the less confident one.
+void ColorMarkerTracker::ResolveLinkConflicts(std::vector<TrackedMarker>* out) {
+  for (std::size_t i = 0; i < out->size(); ++i) {
+    for (std::size_t j = i + 1; j < out->size(); ++j) {
+      TrackedMarker &a = (*out)[i], &b = (*out)[j];
+      if (link_px_[i][j] <= 0 || !a.visible || !b.visible) continue;
+      const double d = (a.pixel - b.pixel).norm();
+      if (std::abs(d - link_px_[i][j]) <= options_.link_tolerance * link_px_[i][j]) continue;
+      const int si = states_[i].found_streak, sj = states_[j].found_streak;
+      const std::size_t k = si != sj ? (si < sj ? i : j) : (a.confidence < b.confidence ? i : j);
+      (*out)[k].visible = false;
+      (*out)[k].confidence = 0;
+      State& st = states_[k];
+      st.last = st.before_last, st.before_last.reset();
+      st.missed = 1;
+      st.found_streak = 0;
+      ++shared_blob_frames_[k];
+    }
+  }
 }
 
 // Joint assignment (issue 12: no confident wrong point): two markers placed on one blob (their

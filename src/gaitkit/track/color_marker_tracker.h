@@ -62,7 +62,7 @@ class ColorMarkerTracker {
   // Per marker: frames left not visible because two candidates fitted about equally well.
   const std::vector<int>& AmbiguousFrames() const { return ambiguous_frames_; }
   // Per marker: frames it was left not visible because another marker claimed the same blob
-  // (ResolveSharedBlobs).
+  // (ResolveSharedBlobs) or a neighbour on its segment contradicted it (ResolveLinkConflicts).
   const std::vector<int>& SharedBlobFrames() const { return shared_blob_frames_; }
 
  private:
@@ -87,6 +87,9 @@ class ColorMarkerTracker {
   cv::Mat hsv_;
 
   void PelvisPartners();
+  // The blob's mean hue lies nearer another marker's colour than marker i's.
+  bool NearerOtherColour(std::size_t i, const ColorBlob& blob) const;
+  void ResolveLinkConflicts(std::vector<TrackedMarker>* out);
   void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
   bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
                  const ColorBlob& best, double best_score) const;
