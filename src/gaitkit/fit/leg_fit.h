@@ -63,10 +63,13 @@ struct LegFitOptions {
   // the floor, confidence 0); with a free hip and a missing knee the fit can bend the leg to
   // reach it, so its own residual stays small and the gross-error screen does not see it. It is
   // admitted only when a fit on the other points, without any doubtful one, puts the marker
-  // within `doubtful_admit_m` of it (see DoubtfulAdmitCutoff in leg_fit.cc for the size).
+  // within `doubtful_admit_m` of it. 20 mm: a genuine point where the confident ones leave the
+  // pose open (a swinging foot with its knee hidden) lies up to 8-20 mm from that fit's guess
+  // (dove_moderate: refusing those at 8 mm moved its kinetic energy by 2.5 %), while the wrong
+  // blobs seen lay 41-245 mm off (stress_00: 72 mm, stress_09: 60 mm and more).
   bool check_doubtful_points = true;
   double doubtful_confidence = 0.5;
-  double doubtful_admit_m = 8e-3;
+  double doubtful_admit_m = 20e-3;
   int max_iterations = 200;
   void Check() const;
 };
