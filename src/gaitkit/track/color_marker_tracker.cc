@@ -268,6 +268,18 @@ bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob)
   return false;
 }
 
+// Marker k is reported not visible this frame after all, and the state it moved to is undone
+// (it counts as missed).
+void ColorMarkerTracker::Unplace(std::size_t k, std::vector<TrackedMarker>* out) {
+  (*out)[k].visible = false;
+  (*out)[k].confidence = 0;
+  State& st = states_[k];
+  st.last = st.before_last, st.before_last.reset();
+  st.missed = 1;
+  st.found_streak = 0;
+  ++shared_blob_frames_[k];
+}
+
 // A marker is checked while it is placed only against the neighbours placed before it (see
 // Track); a later one (a knee against its ankle) is checked here. Two neighbours on one rigid
 // segment at the wrong distance cannot both be right: the one followed for fewer frames is
@@ -282,13 +294,7 @@ void ColorMarkerTracker::ResolveLinkConflicts(std::vector<TrackedMarker>* out) {
       if (std::abs(d - link_px_[i][j]) <= options_.link_tolerance * link_px_[i][j]) continue;
       const int si = states_[i].found_streak, sj = states_[j].found_streak;
       const std::size_t k = si != sj ? (si < sj ? i : j) : (a.confidence < b.confidence ? i : j);
-      (*out)[k].visible = false;
-      (*out)[k].confidence = 0;
-      State& st = states_[k];
-      st.last = st.before_last, st.before_last.reset();
-      st.missed = 1;
-      st.found_streak = 0;
-      ++shared_blob_frames_[k];
+      Unplace(k, out);
     }
   }
 }
@@ -309,13 +315,7 @@ void ColorMarkerTracker::ResolveSharedBlobs(std::vector<TrackedMarker>* out,
       if (!a.visible || !b.visible || (a.pixel - b.pixel).norm() >= too_close) continue;
       bool drop_a = predicted[i] == predicted[j] ? a.confidence < b.confidence : !predicted[i];
       const std::size_t k = drop_a ? i : j;
-      (*out)[k].visible = false;
-      (*out)[k].confidence = 0;
-      State& st = states_[k];
-      st.last = st.before_last, st.before_last.reset();
-      st.missed = 1;
-      st.found_streak = 0;
-      ++shared_blob_frames_[k];
+      Unplace(k, out);
     }
   }
 }

@@ -89,6 +89,7 @@ class ColorMarkerTracker {
   void PelvisPartners();
   // The blob's mean hue lies nearer another marker's colour than marker i's.
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob) const;
+  void Unplace(std::size_t k, std::vector<TrackedMarker>* out);
   void ResolveLinkConflicts(std::vector<TrackedMarker>* out);
   void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
   bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
