@@ -210,14 +210,15 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
         // that marker's (or a blend at its rim), not this one's (seed-99 scene 9: a hidden
         // red ankle followed a magenta foot's blob 130 px off for eight frames).
         if (NearerOtherColour(i, b)) continue;
-        // One pelvis: the other leg's hip, placed this frame or else seen in the last one.
+        // One pelvis: the other leg's hip, placed this frame or else seen in the last one (on
+        // top of the link checks above, never instead of them).
         if (const int j = pelvis_partner_[i]; j >= 0) {
           const std::size_t pj = static_cast<std::size_t>(j);
           if (pj < i && out[pj].visible) {
-            consistent = (b.centre_px - out[pj].pixel).norm() <= pelvis_max_px_[i];
+            consistent = consistent && (b.centre_px - out[pj].pixel).norm() <= pelvis_max_px_[i];
           } else if (pj > i && states_[pj].last && states_[pj].missed == 0) {
-            consistent =
-                (b.centre_px - *states_[pj].last).norm() <= pelvis_max_px_[i] + max_step_px;
+            consistent = consistent && (b.centre_px - *states_[pj].last).norm() <=
+                                           pelvis_max_px_[i] + max_step_px;
           }
         }
         if (!consistent) continue;
