@@ -35,7 +35,11 @@ if(GAITKIT_WERROR)
   target_compile_options(gaitkit_options INTERFACE -Werror)
 endif()
 if(GAITKIT_SANITIZE)
-  target_compile_options(gaitkit_options INTERFACE -fsanitize=address,undefined
+  # -O1, the level ASan's own documentation suggests: the Eigen/Ceres translation units take
+  # several times longer to compile instrumented at -O3, which put the whole suite out of CI's
+  # reach; -O1 keeps the tests' run time within a few times the plain build's. (This flag comes
+  # after CMAKE_CXX_FLAGS_RELEASE's -O3 on the command line, so it is the one GCC uses.)
+  target_compile_options(gaitkit_options INTERFACE -O1 -fsanitize=address,undefined
                                                    -fno-omit-frame-pointer)
   target_link_options(gaitkit_options INTERFACE -fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -7,6 +7,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install_deps.sh"
 if [ "${GAITKIT_SANITIZE:-0}" = 1 ]; then
   export GAITKIT_BUILD_DIR="${GAITKIT_BUILD_DIR:-$root/build-sanitize}"
+  # Every report fails its test: ASan and LSan abort by default, UBSan only prints unless told.
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:halt_on_error=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   bash "$root/scripts/build.sh" -DGAITKIT_SANITIZE=ON -DGAITKIT_BUILD_TESTS=ON
 else
   bash "$root/scripts/build.sh" -DGAITKIT_SANITIZE=OFF -DGAITKIT_BUILD_TESTS=ON
