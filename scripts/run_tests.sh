@@ -10,7 +10,7 @@ if [ "${GAITKIT_SANITIZE:-0}" = 1 ]; then
   # Every report fails its test: ASan and LSan abort by default, UBSan only prints unless told.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:halt_on_error=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-  bash "$root/scripts/build.sh" -DGAITKIT_SANITIZE=ON -DGAITKIT_BUILD_TESTS=ON
+  bash "$root/scripts/build.sh" -DGAITKIT_SANITIZE=ON -DGAITKIT_BUILD_TESTS=ON -DGAITKIT_BUILD_BENCH=OFF
 else
   bash "$root/scripts/build.sh" -DGAITKIT_SANITIZE=OFF -DGAITKIT_BUILD_TESTS=ON
 fi

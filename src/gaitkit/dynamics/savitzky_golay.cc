@@ -27,7 +27,11 @@ SavitzkyGolay::SavitzkyGolay(const SavitzkyGolayOptions& options) : options_(opt
   // Householder QR solve against the identity gives (VᵀV)⁻¹Vᵀ, the same as the pseudo-inverse,
   // without the rank-revealing complete orthogonal decomposition (Eigen 3.4's
   // completeOrthogonalDecomposition().pseudoInverse() was where the sanitizer build reported a
-  // heap-buffer-overflow, issue 17; see the known-coefficient test).
+  // heap-buffer-overflow, issue 17; see the known-coefficient test). The old call, put back
+  // and run under GCC 12's ASan + UBSan at -O1 and -O3 (pipeline_test's energy tests,
+  // dynamics_test, and a standalone loop over orders 2-5 and half-widths up to 40), gave no
+  // report, so the cause of that report is not established; this solve is kept as the simpler
+  // one.
   Eigen::MatrixXd vandermonde(len, n + 1);
   for (int i = 0; i < len; ++i) {
     for (int p = 0; p <= n; ++p) vandermonde(i, p) = std::pow(double(i - m), p);
