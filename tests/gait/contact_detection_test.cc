@@ -70,6 +70,37 @@ TEST(ContactDetectionTest, SpeedThresholdAloneLagsAtLiftOff) {
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(events.touchdown_s[i], i + 1.0, 0.005);
 }
 
+// Events are timed from observed frames only (issue 12): the foot unseen for the first 30 ms
+// after the first lift-off, its path there drawn by a straight bridge (as a fit's prior might),
+// must not refine that lift-off. It keeps the speed threshold's time (and says so), within a
+// frame (5 ms) of the truth; the other events keep their 0.5 ms.
+TEST(ContactDetectionTest, BridgedFramesDoNotTimeAnEvent) {
+  auto [t, foot] = ElevatedFootPath();
+  std::vector<bool> observed(t.size(), true);
+  const int first = 121, last = 126;  // 0.605-0.630 s, just after the 0.6 s lift-off
+  for (int k = first; k <= last; ++k) {
+    observed[k] = false;
+    const double w = double(k - first + 1) / (last - first + 2);
+    foot[k] = (1 - w) * foot[first - 1] + w * foot[last + 1];
+  }
+  const ContactEvents events = DetectContacts(t, foot, FixedThresholds(), observed);
+  ASSERT_EQ(events.liftoff_s.size(), 3u);
+  ASSERT_EQ(events.touchdown_s.size(), 2u);
+  EXPECT_FALSE(events.liftoff_refined[0]);
+  EXPECT_NEAR(events.liftoff_s[0], 0.6, 0.005);
+  for (int i = 1; i < 3; ++i) {
+    EXPECT_TRUE(events.liftoff_refined[i]);
+    EXPECT_NEAR(events.liftoff_s[i], i + 0.6, 0.5e-3);
+  }
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(events.touchdown_s[i], i + 1.0, 0.5e-3);
+  // The same path with every frame counted as seen: the bridge is taken at its word and the
+  // refinement puts that lift-off elsewhere (the check above is not vacuous).
+  const ContactEvents trusting = DetectContacts(t, foot, FixedThresholds());
+  ASSERT_EQ(trusting.liftoff_s.size(), 3u);
+  EXPECT_GT(std::abs(trusting.liftoff_s[0] - events.liftoff_s[0]), 1e-4);
+  EXPECT_THROW(DetectContacts(t, foot, FixedThresholds(), std::vector<bool>(7, true)), Error);
+}
+
 TEST(ContactDetectionTest, RefusesTooLittleData) {
   EXPECT_THROW(DetectContacts({0, 0.1}, {{0, 0}, {0, 0}}, ContactOptions{}), Error);
   std::vector<double> t = {0, 0.1, 0.2, 0.3, 0.4};

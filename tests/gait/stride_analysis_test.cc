@@ -115,6 +115,39 @@ TEST(StrideAnalysisTest, FewerThanTwoStridesWarns) {
   EXPECT_THAT(a.warnings.back(), ::testing::HasSubstr("no whole stride"));
 }
 
+// At 30 fps, a touchdown whose approach was not seen is timed by the speed threshold alone,
+// which can be a frame (33 ms, 7.6 % of the 0.44 s stride) off: the stride it ends is named in
+// a warning. With every frame seen, none is. 0.9 s: two touchdowns per foot, too few for the
+// shared event shape (event_shape_fit.h), so the √h rule times them from the first two frames
+// clear of the floor.
+TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
+  WalkSpec w;
+  w.fps = 30;
+  w.duration_s = 0.9;
+  GaitInput input = BuildWalk(w);
+  const auto timing = [](const GaitAnalysis& a) {
+    std::vector<std::string> out;
+    for (const std::string& s : a.warnings)
+      if (s.find("timed by the foot's speed alone") != std::string::npos) out.push_back(s);
+    return out;
+  };
+  const GaitAnalysis seen = AnalyseGait(input, GaitOptions{});
+  ASSERT_EQ(seen.strides.size(), 2u);
+  EXPECT_TRUE(timing(seen).empty()) << timing(seen)[0];
+  // Leg 0 lands at 0.5037 s (frame 15.1): frames 14 and 13 are the √h rule's; frame 13
+  // (0.433 s) unseen. Frames 15 and 16 around the event stay seen: the stride is kept.
+  input.legs[0].observed.assign(input.time_s.size(), true);
+  input.legs[0].observed[13] = false;
+  const GaitAnalysis a = AnalyseGait(input, GaitOptions{});
+  ASSERT_EQ(a.strides.size(), 2u);
+  const std::vector<std::string> named = timing(a);
+  ASSERT_EQ(named.size(), 1u) << ::testing::PrintToString(a.warnings);
+  EXPECT_THAT(named[0], ::testing::HasSubstr("stride 0 of leg '" + a.legs[0].name +
+                                             "': the next touchdown was timed"));
+  EXPECT_THAT(named[0], ::testing::HasSubstr("33.3 ms"));
+  EXPECT_THAT(named[0], ::testing::HasSubstr("up to 8 %"));
+}
+
 // Leg 1 hovers 30 mm up the whole clip: the left's strides are measured, the right is named
 // with what was and was not measured, and double support (which needs the other foot) too.
 TEST(StrideAnalysisTest, FootThatNeverLands) {

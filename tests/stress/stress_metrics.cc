@@ -76,7 +76,7 @@ struct Shortfall {
 constexpr Shortfall kShortfalls[] = {
     {"stress_00", "near_leg_missed_share", 0.039},  // 0.026 (h26: size-scaled confidence; 0.201 before)
     {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
-    {"stress_00", "duty_factor_error", 0.091},  // 0.06032 (h25 event rule; 0.08238 before)
+    {"stress_00", "duty_factor_error", 0.091},  // 0.0823 (events from observed frames only; 0.06032 with h25's rule alone)
     // "bridged" = pose not determined (fit/pose_determination.h): stress_00 now 0, so its
     // entry is gone. Its knee_ankle_rms_deg entry (9.52: an unconfirmed hip_R 72 mm off bent the
     // knee 59°) is gone too: doubtful points are vetted before the fit (h26), 0.49 now.
@@ -95,8 +95,8 @@ constexpr Shortfall kShortfalls[] = {
     // truth's 0.359 s, a frame late at 30 fps): +13.5 % frequency, -2.0 % velocity. The run
     // does warn "only 1 whole stride (stride 0 of leg 'left') ... no other stride checks it".
     // Cause not yet found (issue 12).
-    {"stress_02", "stride_frequency_error", 0.21},  // 0.1351 (merge of h25 + h26; 0.07221 before)
-    {"stress_02", "velocity_error", 0.03},  // 0.01996 (merge of h25 + h26; 0.0074 before)
+    {"stress_02", "stride_frequency_error", 0.042},  // 0.0273 (events from observed frames only, 3 strides again; 0.1351 at the h25 + h26 merge)
+    {"stress_02", "velocity_error", 0.013},  // 0.0084 (events from observed frames only; 0.01996 at the h25 + h26 merge)
     {"stress_02", "duty_factor_error", 0.17},  // 0.108 (h25; 0.1442 when first run)
     {"stress_02", "bridged_visible_share", 0.15},  // 0.1 today
     // Since h25 a stride is excused only by a warning naming it: right stride 0 is 8 % short

@@ -32,12 +32,6 @@ double Credit(double value, double none, double whole) {
   return std::clamp((value - none) / (whole - none), 0.0, 1.0);
 }
 
-// Hue distance on the 0-180 circle.
-double HueDistance(double a, double b) {
-  const double d = std::abs(a - b);
-  return std::min(d, 180.0 - d);
-}
-
 // The standard deviations of the weight along its narrowest and widest axes, about `centre`.
 std::pair<double, double> AxisSds(const cv::Mat1f& weight, const Eigen::Vector2d& centre) {
   double sw = 0, sxx = 0, syy = 0, sxy = 0;
@@ -75,6 +69,11 @@ double PointAsymmetry(const cv::Mat1f& weight, const Eigen::Vector2d& centre, do
 }
 
 }  // namespace
+
+double HueDistance(double a, double b) {
+  const double d = std::abs(a - b);
+  return std::min(d, 180.0 - d);
+}
 
 // The centroid of a disc of radius R cut by an occluder moves away from the cut: by 0.42 R
 // for a half disc, about 0.25 R with 72 % showing, up to about 0.8 R for a sliver. A blob of

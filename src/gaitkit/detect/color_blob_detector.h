@@ -50,6 +50,9 @@ struct ColorBlob {
   double confidence = 0;
 };
 
+// Distance between two OpenCV hues on their 0-180 circle.
+double HueDistance(double a, double b);
+
 // The confidence model of ColorBlob::confidence (see color_blob_detector.cc for its numbers).
 // `expected_area_px` 0: a dot of radius 3 px is assumed.
 double ConfidenceWithin2Px(double completeness, double expected_area_px, double core_saturation);

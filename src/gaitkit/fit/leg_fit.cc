@@ -667,11 +667,6 @@ std::vector<bool> GrossErrorsInTime(const std::vector<MarkerObservation>& marker
   return gross;
 }
 
-// A point the tracker doubts: below the options' confidence (NaN: the source gave none).
-bool Doubtful(const MarkerObservation& m, const LegFitOptions& options) {
-  return std::isfinite(m.confidence) && m.confidence < options.doubtful_confidence;
-}
-
 // Per marker of `obs`: a doubtful point that the fit on every other (not doubtful) point
 // contradicts, i.e. puts the marker further than doubtful_admit_m from it. The check needs that
 // other fit to rest on something: with no confident point on the leg, nothing is refused.
@@ -708,6 +703,10 @@ std::vector<bool> RefusedDoubtful(const DhChain& chain, const LegObservations& o
 }
 
 }  // namespace
+
+bool Doubtful(const MarkerObservation& m, const LegFitOptions& options) {
+  return std::isfinite(m.confidence) && m.confidence < options.doubtful_confidence;
+}
 
 LegFitResult FitLeg(const DhChain& chain, const LegObservations& obs,
                     const LegFitOptions& options) {

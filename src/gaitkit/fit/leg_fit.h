@@ -121,6 +121,10 @@ struct LegFitResult {
   std::string solver_summary;
 };
 
+// A point the tracker doubts: confidence below options.doubtful_confidence (NaN: the source
+// gave none, trusted). Whether it is then vetted is options.check_doubtful_points.
+bool Doubtful(const MarkerObservation& m, const LegFitOptions& options);
+
 // Throws Error when the leg has no markers, too few frames, or a marker on a frame the chain
 // does not have (naming the frame and the chain's frame count).
 LegFitResult FitLeg(const DhChain& chain, const LegObservations& observations,

@@ -117,8 +117,7 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       // A doubtful own hip (low confidence, leg_fit.h) may be refused by the fit: the other
       // leg's hip stands in beside it.
       if (spec.frame <= hip_frame && spec.offset_m.isZero() &&
-          !(std::isfinite(r.confidence) && r.confidence < options.doubtful_confidence &&
-            options.check_doubtful_points))
+          !(options.check_doubtful_points && Doubtful(m, options)))
         own_hip[r.frame] = true;
     }
     Check(!obs.markers.empty(),

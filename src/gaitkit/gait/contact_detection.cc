@@ -21,9 +21,10 @@ namespace {
 // stance, its noise the MAD; a result outside the frames around the change keeps the
 // threshold's time.
 double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& foot_m,
-                   const std::vector<bool>& contact, int k, const ContactOptions& options,
-                   double coarse_t) {
+                   const std::vector<bool>& contact, const std::vector<bool>& observed, int k,
+                   const ContactOptions& options, double coarse_t) {
   const int n = static_cast<int>(time_s.size());
+  auto seen = [&](int j) { return observed.empty() || observed[j]; };
   const bool touchdown = contact[k];
   // The stance run next to the change, and the direction from it into the swing.
   int a = touchdown ? k : k - 1, b = a;
@@ -31,7 +32,9 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   while (b + 1 < n && contact[b + 1]) ++b;
   if (b - a + 1 < 3) return coarse_t;
   std::vector<double> y;
-  for (int j = a; j <= b; ++j) y.push_back(foot_m[j].y());
+  for (int j = a; j <= b; ++j)
+    if (seen(j)) y.push_back(foot_m[j].y());
+  if (y.size() < 3) return coarse_t;
   const double level = UpperMedian(y);
   for (double& v : y) v = std::abs(v - level);
   const double gate = std::max(4 * 1.4826 * UpperMedian(y), options.refine_min_height_m);
@@ -41,6 +44,8 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   while (j1 >= 0 && j1 < n && foot_m[j1].y() - level <= gate) j1 += step;
   const int j2 = j1 + step, j0 = j1 - step;
   if (j2 < 0 || j2 >= n || j0 < 0 || j0 >= n) return coarse_t;
+  // Both frames of the extrapolation, and the one it starts from, must have been seen.
+  if (!seen(j0) || !seen(j1) || !seen(j2)) return coarse_t;
   const double h1 = foot_m[j1].y() - level, h2 = foot_m[j2].y() - level;
   if (!(h2 > h1)) return coarse_t;
   const double r1 = std::sqrt(h1), r2 = std::sqrt(h2);
@@ -70,11 +75,15 @@ void ContactOptions::Check() const {
 
 ContactEvents DetectContacts(const std::vector<double>& time_s,
                              const std::vector<Eigen::Vector2d>& foot_m,
-                             const ContactOptions& options) {
+                             const ContactOptions& options,
+                             const std::vector<bool>& observed) {
   options.Check();
   const int n = static_cast<int>(time_s.size());
   Check(n >= 5 && static_cast<int>(foot_m.size()) == n,
         "contacts: need at least 5 frames with a foot position each");
+  Check(observed.empty() || static_cast<int>(observed.size()) == n,
+        "contacts: the observed mask has " + std::to_string(observed.size()) + " frames, not " +
+            std::to_string(n));
   for (const Eigen::Vector2d& p : foot_m) Check(p.allFinite(), "contacts: a foot position is NaN");
   const double dt = (time_s.back() - time_s.front()) / (n - 1);
   ContactEvents out;
@@ -133,7 +142,7 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
     coarse_s.push_back(coarse);
     changes.push_back({k, static_cast<bool>(out.contact[k]),
                        options.refine_events
-                           ? RefineEvent(time_s, foot_m, out.contact, k, used, coarse)
+                           ? RefineEvent(time_s, foot_m, out.contact, observed, k, used, coarse)
                            : coarse});
   }
   // ...then timed from the trial's own shape of the height near the ground (event_shape_fit.h)
@@ -142,7 +151,8 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
   if (options.refine_events && options.shape_events) {
     std::vector<double> y;
     for (const Eigen::Vector2d& p : foot_m) y.push_back(p.y());
-    shaped = FitEventShapes(time_s, y, out.contact, changes, excursion_m, EventShapeOptions{});
+    shaped = FitEventShapes(time_s, y, out.contact, observed, changes, excursion_m,
+                            EventShapeOptions{});
   }
   for (std::size_t i = 0; i < changes.size(); ++i) {
     const bool by_shape = !shaped.refined.empty() && shaped.refined[i];

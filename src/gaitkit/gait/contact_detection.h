@@ -61,10 +61,14 @@ struct ContactEvents {
   std::vector<bool> touchdown_shaped, liftoff_shaped;
 };
 
-// `time_s` evenly spaced; `foot_m` the foot point per frame. Throws Error for fewer than 5
-// frames or non-finite positions.
+// `time_s` evenly spaced; `foot_m` the foot point per frame; `observed` per frame whether the
+// foot was seen there (empty: everywhere). An event is timed only from observed frames: the √h
+// refinement and the shape fit skip an event whose frames include a bridged one (the fit's
+// prior drew the foot there), and it keeps the threshold's time. Throws Error for fewer than 5
+// frames, non-finite positions, or a mask of another length.
 ContactEvents DetectContacts(const std::vector<double>& time_s,
                              const std::vector<Eigen::Vector2d>& foot_m,
-                             const ContactOptions& options);
+                             const ContactOptions& options,
+                             const std::vector<bool>& observed = {});
 
 }  // namespace gaitkit

@@ -261,6 +261,7 @@ FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions&
 EventShapeResult FitEventShapes(const std::vector<double>& time_s,
                                 const std::vector<double>& height_m,
                                 const std::vector<bool>& contact,
+                                const std::vector<bool>& observed,
                                 const std::vector<ContactChange>& changes, double clearance_m,
                                 const EventShapeOptions& options) {
   EventShapeResult out;
@@ -315,6 +316,12 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
       w.t.push_back(time_s[j]), w.h.push_back(height_m[j] - level);
       innermost = j;
     }
+    // Every frame of the window seen: a bridged frame's height is the fit's prior, not the foot.
+    const int outermost = edge + step * (swing - 1);
+    bool all_seen = true;
+    for (int j = std::min(innermost, outermost); j <= std::max(innermost, outermost); ++j)
+      all_seen = all_seen && (observed.empty() || observed[j]);
+    if (!all_seen) continue;
     const double t_in = time_s[innermost], t_out = time_s[edge + step * swing];
     w.lo_s = std::min(t_in, t_out), w.hi_s = std::max(t_in, t_out);
     w.event_s = std::clamp(c.fallback_s, w.lo_s, w.hi_s);
@@ -354,8 +361,9 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     const double held_sse = FallbackSse(ws, fallback, options, scale_s);
     const double free_sse = SharedSse(ws, fit.shape, fit.event_s, scale_s);
     const double f = (held_sse - free_sse) / events / std::max(free_sse / dof, 1e-300);
-    (type == 0 ? out.liftoff_f_ratio : out.touchdown_f_ratio) = f / FQuantile99(events, dof);
-    if (!(f > FQuantile99(events, dof))) continue;
+    const double f_critical = FQuantile99(events, dof);
+    (type == 0 ? out.liftoff_f_ratio : out.touchdown_f_ratio) = f / f_critical;
+    if (!(f > f_critical)) continue;
     for (std::size_t i = 0; i < fit.event_s.size(); ++i) {
       out.time_s[by_type[type][i].change] = fit.event_s[i];
       out.refined[by_type[type][i].change] = true;

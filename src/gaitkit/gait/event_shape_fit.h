@@ -66,10 +66,13 @@ struct EventShapeResult {
 };
 
 // `height_m` is the foot's height per frame (any datum), `contact` the cleaned-up per-frame
-// state, `clearance_m` the foot's height excursion above its stance level.
+// state, `observed` whether the foot was seen in each frame (empty: everywhere; an event whose
+// window holds a frame not seen keeps its fallback), `clearance_m` the foot's height
+// excursion above its stance level.
 EventShapeResult FitEventShapes(const std::vector<double>& time_s,
                                 const std::vector<double>& height_m,
                                 const std::vector<bool>& contact,
+                                const std::vector<bool>& observed,
                                 const std::vector<ContactChange>& changes, double clearance_m,
                                 const EventShapeOptions& options);
 

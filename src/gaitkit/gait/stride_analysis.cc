@@ -18,6 +18,8 @@ struct Phase {
   int k_begin = 0, k_end = 0;  // frames [k_begin, k_end)
   double t_begin = 0, t_end = 0;
   bool begins_with_event = false, ends_with_event = false;
+  // The event that ends the phase was timed by the speed threshold alone (not refined).
+  bool ends_by_threshold = false;
   bool footprint_valid = false;
   Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();
 };
@@ -74,8 +76,10 @@ std::vector<Phase> Phases(const std::vector<double>& time_s, const ContactEvents
       // The next phase starts with an event: a lift-off after a stance, a touchdown after a
       // swing (DetectContacts lists them in the order the transitions occur).
       const std::vector<double>& events = p.stance ? c.liftoff_s : c.touchdown_s;
+      const std::vector<bool>& refined = p.stance ? c.liftoff_refined : c.touchdown_refined;
       std::size_t& i = p.stance ? liftoff : touchdown;
       p.t_end = i < events.size() ? events[i] : 0.5 * (time_s[end - 1] + time_s[end]);
+      p.ends_by_threshold = i < refined.size() && !refined[i];
       ++i;
       p.ends_with_event = true;
     }
@@ -196,7 +200,7 @@ std::vector<std::vector<Phase>> DetectLegContacts(const GaitInput& input, const 
     for (const Eigen::Vector2d& p : leg.foot_m) g.foot_m.push_back(out->floor.Level(p));
     g.foot_measured = ObservedFraction(leg) >= options.min_observed_fraction;
     if (g.foot_measured) {
-      g.contacts = DetectContacts(input.time_s, g.foot_m, options.contact);
+      g.contacts = DetectContacts(input.time_s, g.foot_m, options.contact, leg.observed);
     } else {
       // No events from a guessed foot: the whole clip is one swing-less, stance-less phase.
       g.contacts.contact.assign(input.time_s.size(), false);
@@ -260,7 +264,7 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
         ++dropped[l];  // starts before the clip or does not end inside it
         continue;
       }
-      const Phase &a = ph[i], &b = ph[i + 2];
+      const Phase &before = ph[i - 1], &a = ph[i], &b = ph[i + 2];
       if (!a.footprint_valid || !b.footprint_valid || !clip.Observed(seen, a.t_begin, margin) ||
           !clip.Observed(seen, a.t_end, margin) || !clip.Observed(seen, b.t_begin, margin)) {
         ++dropped[l];
@@ -284,6 +288,9 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
                         InterpolateFrames(input.time_s, out->hip_m, s.touchdown_s).x()) /
                        s.duration_s;
       s.double_support_fraction = DoubleSupportFraction(input, phases, clip, margin, s);
+      s.touchdown_by_threshold = before.ends_by_threshold;
+      s.liftoff_by_threshold = a.ends_by_threshold;
+      s.next_touchdown_by_threshold = ph[i + 1].ends_by_threshold;
       out->strides.push_back(s);
     }
   }
@@ -422,6 +429,40 @@ void CheckFloorAgainstFeet(const GaitInput& input, const GaitOptions& options,
   }
 }
 
+// A stride whose touchdowns only the speed threshold timed (each can be about a frame off:
+// stress_02's came 32 ms late at 30 fps) is named when that frame could move its duration by
+// more than `flag_fraction` (issue 12: no stride off by over 5 % without a warning). At 30 fps
+// one such touchdown is 9 % of a dove's 0.36 s stride; at 60 fps 4.6 %, not named. The duty
+// factor's share is said in the same warning.
+void EventTimingWarnings(const Clip& clip, const PlausibilityOptions& options,
+                         GaitAnalysis* out) {
+  const double dt = clip.dt();
+  for (const Stride& s : out->strides) {
+    const int duration_events = s.touchdown_by_threshold + s.next_touchdown_by_threshold;
+    const int stance_events = s.touchdown_by_threshold + s.liftoff_by_threshold;
+    const double duration_share = duration_events * dt / s.duration_s;
+    const double duty_shift = stance_events * dt / s.duration_s;
+    if (!(duration_share > options.flag_fraction)) continue;
+    std::ostringstream w;
+    w.precision(3);
+    w << "stride " << s.index << " of leg '" << out->legs[s.leg].name << "': ";
+    std::vector<std::string> which;
+    if (s.touchdown_by_threshold) which.push_back("its touchdown");
+    if (s.liftoff_by_threshold) which.push_back("its lift-off");
+    if (s.next_touchdown_by_threshold) which.push_back("the next touchdown");
+    for (std::size_t i = 0; i < which.size(); ++i)
+      w << (i == 0 ? "" : i + 1 == which.size() ? " and " : ", ") << which[i];
+    w << (which.size() == 1 ? " was" : " were")
+      << " timed by the foot's speed alone (its height did not show the moment), which can be "
+      << "about a frame (" << dt * 1e3 << " ms) off: its duration (" << s.duration_s
+      << " s), frequency and velocity may be off by up to " << std::lround(100 * duration_share)
+      << " %";
+    if (stance_events > 0) w << ", its duty factor by up to " << duty_shift;
+    w << " (a higher frame rate, or the foot seen around its events, narrows it)";
+    out->warnings.push_back(w.str());
+  }
+}
+
 void StrideCountWarnings(GaitAnalysis* out) {
   if (out->strides.empty()) {
     out->warnings.push_back(
@@ -491,6 +532,7 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   SummariseTrial(input, &out);
   SummariseLegs(input, options, dropped, clip, &out);
   CheckFloorAgainstFeet(input, options, &out);
+  EventTimingWarnings(clip, options.plausibility, &out);
   StrideCountWarnings(&out);
   return out;
 }

@@ -88,6 +88,11 @@ struct Stride {
   double stance_s = 0, swing_s = 0, duty_factor = 0;
   double double_support_fraction = kNaN;  // NaN: another leg was not observed throughout
   double velocity_m_s = 0;
+  // Which of its events only the speed threshold timed (DetectContacts could not refine them
+  // from the height): such an event can be about a frame off (the speed is a central
+  // difference over two frames), which at a low frame rate is a large share of a stride.
+  bool touchdown_by_threshold = false, liftoff_by_threshold = false;
+  bool next_touchdown_by_threshold = false;
   std::string status = "ok";  // "ok", or why it is kept out of the means (stride_plausibility.h)
 };
 

@@ -258,10 +258,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
 }
 
 bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob) const {
-  auto distance = [&](std::size_t k) {
-    const double d = std::abs(blob.mean_hue - markers_[k].color->hue);
-    return std::min(d, 180.0 - d);
-  };
+  auto distance = [&](std::size_t k) { return HueDistance(blob.mean_hue, markers_[k].color->hue); };
   const double own = distance(i);
   for (std::size_t k = 0; k < markers_.size(); ++k) {
     if (k != i && distance(k) < own) return true;
