@@ -70,35 +70,66 @@ TEST(ContactDetectionTest, SpeedThresholdAloneLagsAtLiftOff) {
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(events.touchdown_s[i], i + 1.0, 0.005);
 }
 
-// Events are timed from observed frames only (issue 12): the foot unseen for the first 30 ms
-// after the first lift-off, its path there drawn by a straight bridge (as a fit's prior might),
-// must not refine that lift-off. It keeps the speed threshold's time (and says so), within a
-// frame (5 ms) of the truth; the other events keep their 0.5 ms.
+// Events are timed from observed frames only (issue 12): with the foot unseen from 5 ms before
+// the first lift-off to 30 ms after it, what the path holds there (a fit's straight bridge, or a
+// wild guess 30 mm above it) must not move any other event, as it would through the shared
+// event shape. That lift-off keeps the speed threshold's time on the bridged path and is not
+// called refined (the gait stage drops it: the frames around it were not seen); the others
+// keep their 0.5 ms.
 TEST(ContactDetectionTest, BridgedFramesDoNotTimeAnEvent) {
-  auto [t, foot] = ElevatedFootPath();
+  const auto [t, truth] = ElevatedFootPath();
   std::vector<bool> observed(t.size(), true);
-  const int first = 121, last = 126;  // 0.605-0.630 s, just after the 0.6 s lift-off
+  const int first = 119, last = 126;  // 0.595-0.630 s, across the 0.6 s lift-off
+  std::vector<Eigen::Vector2d> bridged = truth, wild = truth;
   for (int k = first; k <= last; ++k) {
     observed[k] = false;
     const double w = double(k - first + 1) / (last - first + 2);
-    foot[k] = (1 - w) * foot[first - 1] + w * foot[last + 1];
+    bridged[k] = (1 - w) * truth[first - 1] + w * truth[last + 1];
+    // The wild guess keeps the bridge's first frame, so that both paths give the same
+    // frame-by-frame contact states; what may differ is only how the events are timed.
+    wild[k] = bridged[k] + Eigen::Vector2d(0, k > first ? 0.03 : 0.0);
   }
+  const ContactEvents a = DetectContacts(t, bridged, FixedThresholds(), observed);
+  const ContactEvents b = DetectContacts(t, wild, FixedThresholds(), observed);
+  ASSERT_EQ(a.liftoff_s.size(), 3u);
+  ASSERT_EQ(a.touchdown_s.size(), 2u);
+  ASSERT_EQ(a.contact, b.contact);
+  EXPECT_EQ(a.liftoff_s, b.liftoff_s);
+  EXPECT_EQ(a.touchdown_s, b.touchdown_s);
+  EXPECT_FALSE(a.liftoff_refined[0]);
+  for (int i = 1; i < 3; ++i) EXPECT_NEAR(a.liftoff_s[i], i + 0.6, 0.5e-3);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(a.touchdown_s[i], i + 1.0, 0.5e-3);
+  // The same two paths with every frame counted as seen: the bridged frames then do move the
+  // events (the check above is not vacuous).
+  const ContactEvents trusting_a = DetectContacts(t, bridged, FixedThresholds());
+  const ContactEvents trusting_b = DetectContacts(t, wild, FixedThresholds());
+  ASSERT_EQ(trusting_a.liftoff_s.size(), 3u);
+  ASSERT_EQ(trusting_b.liftoff_s.size(), 3u);
+  double moved_s = 0;
+  for (int i = 0; i < 3; ++i)
+    moved_s = std::max(moved_s, std::abs(trusting_a.liftoff_s[i] - trusting_b.liftoff_s[i]));
+  EXPECT_GT(moved_s, 1e-4);
+  EXPECT_THROW(DetectContacts(t, bridged, FixedThresholds(), std::vector<bool>(7, true)), Error);
+}
+
+// The floor level and the thresholds' scales come from seen frames (stress_09: a fit bridging
+// a foot out of view drew it 57 mm under the floor, the floor percentile followed it and no
+// stance was found). Here one swing of the three (frames 320-399, 13 % of the clip) is unseen
+// and drawn 60 mm below the floor: the floor line stays at the stances' 0.2 m and the events
+// clear of that swing keep their 0.5 ms.
+TEST(ContactDetectionTest, FloorLevelIgnoresUnseenFrames) {
+  auto [t, foot] = ElevatedFootPath();
+  std::vector<bool> observed(t.size(), true);
+  for (int k = 320; k < 400; ++k) observed[k] = false, foot[k].y() = 0.2 - 0.06;
+  const ContactEvents trusting = DetectContacts(t, foot, FixedThresholds());
+  EXPECT_LT(trusting.floor_y_m, 0.19);  // the failure this guards against
   const ContactEvents events = DetectContacts(t, foot, FixedThresholds(), observed);
+  EXPECT_NEAR(events.floor_y_m, 0.2, 1e-9);
   ASSERT_EQ(events.liftoff_s.size(), 3u);
   ASSERT_EQ(events.touchdown_s.size(), 2u);
-  EXPECT_FALSE(events.liftoff_refined[0]);
-  EXPECT_NEAR(events.liftoff_s[0], 0.6, 0.005);
-  for (int i = 1; i < 3; ++i) {
-    EXPECT_TRUE(events.liftoff_refined[i]);
-    EXPECT_NEAR(events.liftoff_s[i], i + 0.6, 0.5e-3);
-  }
-  for (int i = 0; i < 2; ++i) EXPECT_NEAR(events.touchdown_s[i], i + 1.0, 0.5e-3);
-  // The same path with every frame counted as seen: the bridge is taken at its word and the
-  // refinement puts that lift-off elsewhere (the check above is not vacuous).
-  const ContactEvents trusting = DetectContacts(t, foot, FixedThresholds());
-  ASSERT_EQ(trusting.liftoff_s.size(), 3u);
-  EXPECT_GT(std::abs(trusting.liftoff_s[0] - events.liftoff_s[0]), 1e-4);
-  EXPECT_THROW(DetectContacts(t, foot, FixedThresholds(), std::vector<bool>(7, true)), Error);
+  EXPECT_NEAR(events.liftoff_s[0], 0.6, 0.5e-3);
+  EXPECT_NEAR(events.touchdown_s[0], 1.0, 0.5e-3);
+  EXPECT_NEAR(events.liftoff_s[2], 2.6, 0.5e-3);
 }
 
 TEST(ContactDetectionTest, RefusesTooLittleData) {

@@ -67,7 +67,8 @@ constexpr double kWhollyVisible = 0.999;
 // as they are known (see the report of issue 12's stress suite): near-leg markers missed or
 // under 0.5 while swinging fast or smeared (the tracker); duty factor and frequency off at
 // low frame rates and with the sin^1.5 and linear-descent swings (the gait events); stress_09
-// (a bird entering at 100 fps behind an occluder, CRF 30) gives no whole stride.
+// (a bird entering at 100 fps behind an occluder, CRF 30) gave no whole stride until the floor
+// level came from seen frames only (its bridged feet were drawn up to 57 mm below the floor).
 struct Shortfall {
   const char* scene;
   const char* metric;
@@ -113,13 +114,13 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_08", "bridged_visible_share", 0.19},  // 0.1206 (h26; 0.1631 h22)
     {"stress_09", "confident_wrong_points", 5},  // 3 today
     {"stress_09", "near_leg_missed_share", 0.15},  // 0.0966 (h26; 0.256 before)
-    {"stress_09", "no_strides", 1},  // 1 today
+    {"stress_09", "stride_frequency_error", 0.027},  // 0.01796 (1 stride: floor from seen frames; before, no stride)
     {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
     // stress_09's knee_ankle_rms_deg entry (2.06) is gone: 0.94 with doubtful points vetted and
     // the one-pelvis gate on the far hip (h26).
     {"stress_10", "near_leg_missed_share", 0.09},  // 0.0596 (h26; 0.08085 before)
     {"stress_10", "duty_factor_error", 0.053},  // 0.0351 (h25 event rule; 0.06025 before)
-    {"stress_11", "velocity_error", 0.036},  // 0.02343 (h25; 0.02507 before)
+    {"stress_11", "velocity_error", 0.025},  // 0.0162 (floor from seen frames: 3 strides; 0.02343 h25)
 };
 
 const Shortfall* FindShortfall(const std::string& scene, const std::string& metric) {

@@ -87,11 +87,23 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
   for (const Eigen::Vector2d& p : foot_m) Check(p.allFinite(), "contacts: a foot position is NaN");
   const double dt = (time_s.back() - time_s.front()) / (n - 1);
   ContactEvents out;
+  // The trial's scales (floor level, height excursion, walking speed) from the frames where the
+  // foot was seen: a fit bridging a foot that left the view can draw it far below the floor
+  // (stress_09: 57 mm), which moved the floor percentile under every real stance. With fewer
+  // than 5 seen frames, all frames.
+  std::vector<int> scale_frames;
+  for (int k = 0; k < n; ++k)
+    if (observed.empty() || observed[k]) scale_frames.push_back(k);
+  if (scale_frames.size() < 5) {
+    scale_frames.resize(n);
+    for (int k = 0; k < n; ++k) scale_frames[k] = k;
+  }
+  const int m = static_cast<int>(scale_frames.size());
   std::vector<double> heights;
-  for (const Eigen::Vector2d& p : foot_m) heights.push_back(p.y());
+  for (int k : scale_frames) heights.push_back(foot_m[k].y());
   std::nth_element(heights.begin(),
-                   heights.begin() + static_cast<int>(options.floor_percentile * n), heights.end());
-  out.floor_y_m = heights[static_cast<int>(options.floor_percentile * n)];
+                   heights.begin() + static_cast<int>(options.floor_percentile * m), heights.end());
+  out.floor_y_m = heights[static_cast<int>(options.floor_percentile * m)];
 
   auto speed = [&](int k) {
     const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
@@ -99,13 +111,14 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
   };
   out.contact.assign(n, false);
   // The trial's own scales: its walking speed and the foot's height excursion.
-  const double walk_m_s = std::abs(foot_m.back().x() - foot_m.front().x()) /
-                          std::max(time_s.back() - time_s.front(), 1e-9);
+  const int first = scale_frames.front(), last = scale_frames.back();
+  const double walk_m_s = std::abs(foot_m[last].x() - foot_m[first].x()) /
+                          std::max(time_s[last] - time_s[first], 1e-9);
   std::vector<double> lifted;
-  for (const Eigen::Vector2d& p : foot_m) lifted.push_back(p.y() - out.floor_y_m);
-  std::nth_element(lifted.begin(), lifted.begin() + static_cast<int>(0.95 * (n - 1)),
+  for (int k : scale_frames) lifted.push_back(foot_m[k].y() - out.floor_y_m);
+  std::nth_element(lifted.begin(), lifted.begin() + static_cast<int>(0.95 * (m - 1)),
                    lifted.end());
-  const double excursion_m = std::max(0.0, lifted[static_cast<int>(0.95 * (n - 1))]);
+  const double excursion_m = std::max(0.0, lifted[static_cast<int>(0.95 * (m - 1))]);
   const double fs = options.speed_fraction_of_walk * walk_m_s;
   const double fh = options.height_fraction_of_excursion * excursion_m;
   out.speed_on_m_s = std::max(options.speed_on_m_s, fs);

@@ -280,7 +280,15 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     while (a > 0 && contact[a - 1]) --a;
     while (b + 1 < n && contact[b + 1]) ++b;
     if (b - a + 1 < 3) continue;
-    std::vector<double> stance(height_m.begin() + a, height_m.begin() + b + 1);
+    // Only events whose frames were all seen: a bridged frame's height is the fit's prior,
+    // not the foot's. (Keeping a window's seen frames around a gap was tried: on a test path
+    // the gapped window's time traded off against the shared shape and moved all three
+    // lift-offs by 6.7 ms, contact_detection_test's BridgedFramesDoNotTimeAnEvent.)
+    auto seen = [&](int j) { return observed.empty() || observed[j]; };
+    std::vector<double> stance;
+    for (int j = a; j <= b; ++j)
+      if (seen(j)) stance.push_back(height_m[j]);
+    if (stance.size() < 3) continue;
     const double level = Median(stance);
     const double stance_sd = RobustSigma(stance);
     const int step = c.touchdown ? -1 : 1;
@@ -290,7 +298,7 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     // window over the whole swing, where no power law holds.
     double peak = 0;
     for (int j = edge + step; j >= 0 && j < n && !contact[j]; j += step)
-      peak = std::max(peak, height_m[j] - level);
+      if (seen(j)) peak = std::max(peak, height_m[j] - level);
     const double swing_clearance = std::min(peak, clearance_m);
     if (!(swing_clearance > 0)) continue;
     if (stance_sd > options.max_stance_sd_fraction * clearance_m) continue;
@@ -302,8 +310,10 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     const double cap = std::min(options.window_fraction_of_clearance * clearance_m, 0.8 * peak);
     w.cap_m = cap;
     int swing = 0;
+    bool all_seen = true;
     for (int j = edge + step; j >= 0 && j < n && !contact[j]; j += step) {
-      if (height_m[j] - level >= cap) break;
+      if (seen(j) && height_m[j] - level >= cap) break;
+      all_seen = all_seen && seen(j);
       w.t.push_back(time_s[j]), w.h.push_back(height_m[j] - level);
       ++swing;
     }
@@ -313,16 +323,13 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     int innermost = edge;
     for (int i = 0; i < ground; ++i) {
       const int j = edge - step * i;
+      all_seen = all_seen && seen(j);
       w.t.push_back(time_s[j]), w.h.push_back(height_m[j] - level);
       innermost = j;
     }
-    // Every frame of the window seen: a bridged frame's height is the fit's prior, not the foot.
-    const int outermost = edge + step * (swing - 1);
-    bool all_seen = true;
-    for (int j = std::min(innermost, outermost); j <= std::max(innermost, outermost); ++j)
-      all_seen = all_seen && (observed.empty() || observed[j]);
     if (!all_seen) continue;
-    const double t_in = time_s[innermost], t_out = time_s[edge + step * swing];
+    const double t_in = time_s[innermost];
+    const double t_out = time_s[std::clamp(edge + step * swing, 0, n - 1)];
     w.lo_s = std::min(t_in, t_out), w.hi_s = std::max(t_in, t_out);
     w.event_s = std::clamp(c.fallback_s, w.lo_s, w.hi_s);
     by_type[c.touchdown ? 1 : 0].push_back(w);
