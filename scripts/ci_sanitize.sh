@@ -8,7 +8,7 @@
 #      build-fuzz/); a crash fails the step. GAITKIT_SANITIZE_FUZZ=0 skips this part.
 #
 # Measured on a quiet 2-core machine (2026-12-23): cold build 15.8 min (252 compiles and
-# links), 393 tests 16.5 min; the fuzz part about 12 min with its clang build.
+# links), the tests 16.5-18 min; the fuzz part about 9 min with its clang build.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 start=$(date +%s)
