@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "gaitkit/gait/event_shape_fit.h"
 #include "gaitkit/gait/phase_merge.h"
@@ -96,7 +97,7 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
     if (observed.empty() || observed[k]) scale_frames.push_back(k);
   if (scale_frames.size() < 5) {
     scale_frames.resize(n);
-    for (int k = 0; k < n; ++k) scale_frames[k] = k;
+    std::iota(scale_frames.begin(), scale_frames.end(), 0);
   }
   const int m = static_cast<int>(scale_frames.size());
   std::vector<double> heights;

@@ -63,11 +63,11 @@ struct ContactEvents {
 
 // `time_s` evenly spaced; `foot_m` the foot point per frame; `observed` per frame whether the
 // foot was seen there (empty: everywhere). The floor level, the height excursion and the
-// walking speed that scale the thresholds come from the seen frames; an event is timed only
-// from observed frames: the √h
-// refinement and the shape fit skip an event whose frames include a bridged one (the fit's
-// prior drew the foot there), and it keeps the threshold's time. Throws Error for fewer than 5
-// frames, non-finite positions, or a mask of another length.
+// walking speed that scale the thresholds come from the seen frames, and an event is timed
+// only from seen frames: the √h refinement and the shape fit skip an event whose frames
+// include a bridged one (the fit's prior drew the foot there), which keeps the threshold's
+// time. Throws Error for fewer than 5 frames, non-finite positions, or a mask of another
+// length.
 ContactEvents DetectContacts(const std::vector<double>& time_s,
                              const std::vector<Eigen::Vector2d>& foot_m,
                              const ContactOptions& options,
