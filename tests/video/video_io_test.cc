@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "gaitkit/util/error.h"
 #include "gaitkit/video/frame_cache.h"
 #include "gaitkit/video/frame_reader.h"
+#include "gaitkit/video/huge_page_allocator.h"
 #include "gaitkit/video/piped_video_writer.h"
 
 namespace {
@@ -76,10 +78,56 @@ TEST(VideoIo, WrittenFramesReadBackInOrderAndClose) {
   fs::remove_all(dir);
 }
 
-// The reader recycles a frame's buffer only once every copy of it is gone: frames the
-// consumer keeps (every 5th here, as the learning stretch and the overlay cache keep frames)
-// still show their own bar after 40 more decodes. (That released buffers do come back is not
-// checked here: malloc often hands a freed buffer's address out again anyway.)
+// The frame allocator (huge_page_allocator.h): a released frame-sized buffer is handed out
+// again (no fresh pages), one still held never is, and small buffers and the pool's bound
+// work as stated.
+TEST(HugePageAllocator, ReusesReleasedBuffersAndNeverHeldOnes) {
+  auto make = [](int rows, int cols) {
+    cv::Mat m;
+    m.allocator = gaitkit::HugePageAllocator();
+    m.create(rows, cols, CV_8UC3);
+    return m;
+  };
+  cv::Mat a = make(720, 1280);  // 2.7 MB: whole huge pages
+  ASSERT_TRUE(a.isContinuous());
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.data) % (std::uintptr_t{2} << 20), 0u);
+  a.setTo(cv::Scalar(1, 2, 3));
+  uchar* const first = a.data;
+  cv::Mat copy = a;  // a second reference: the buffer is still held
+  a.release();
+  cv::Mat b = make(720, 1280);
+  EXPECT_NE(b.data, first);
+  EXPECT_EQ(copy.at<cv::Vec3b>(719, 1279), cv::Vec3b(1, 2, 3));  // untouched by b
+  copy.release();  // now released: the next one of that size is this buffer again
+  cv::Mat c = make(720, 1280);
+  EXPECT_EQ(c.data, first);
+  // A ROI of a pooled Mat keeps the whole buffer held.
+  cv::Mat strip = make(720 * 2, 1280);
+  cv::Mat half = strip.rowRange(720, 1440);
+  uchar* const strip_data = strip.data;
+  strip.release();
+  cv::Mat d = make(720 * 2, 1280);
+  EXPECT_NE(d.data, strip_data);
+  half.release();
+  // Small buffers are plain memory, and work like any Mat.
+  cv::Mat small = make(10, 10);
+  small.setTo(cv::Scalar(7, 7, 7));
+  EXPECT_EQ(cv::sum(small)[0], 700);
+  // Beyond the pool's bound, released buffers are freed, not kept: 4 MiB rounded buffers,
+  // twice the bound's worth released, then as many taken again (under the sanitizer build a
+  // buffer freed twice, or pooled and freed, is a reported failure here).
+  std::vector<cv::Mat> many;
+  const std::size_t count = 2 * gaitkit::kPooledBytes / (std::size_t{4} << 20);
+  for (std::size_t k = 0; k < count; ++k) many.push_back(make(720, 1280));
+  many.clear();
+  for (std::size_t k = 0; k < count; ++k) many.push_back(make(720, 1280));
+  EXPECT_EQ(many.size(), count);
+}
+
+// A frame's buffer is reused only once every copy of it is gone: frames the consumer keeps
+// (every 5th here, as the learning stretch and the overlay cache keep frames) still show their
+// own bar after 40 more decodes. (That released buffers come back is the allocator's test
+// above; these 320x240 frames are below its pooled size.)
 TEST(VideoIo, KeptFramesAreNeverOverwrittenAndReleasedOnesAreReused) {
   const fs::path dir = TempDir(), file = dir / "clip.mp4";
   WritePatternClip(file);
@@ -158,13 +206,23 @@ TEST(FrameCache, KeepsFramesAtScaleWithinItsBudget) {
   EXPECT_FALSE(cache.overflowed());
   ASSERT_EQ(cache.frames().size(), 3u);
   EXPECT_EQ(cache.frames()[2].size(), cv::Size(160, 120));
-  EXPECT_NEAR(BarLeft(cache.frames()[2]), 6, 1);  // 12 px at full size
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(BarLeft(cache.frames()[k]), 3 * k, 1) << k;  // 6k at full size
   EXPECT_THROW(cache.Add(3, Pattern(3)), gaitkit::Error);  // after Finish
   gaitkit::FrameCache over(0.5, 3 * 57600);
   for (int k = 0; k < 4; ++k) over.Add(k, Pattern(k));
   over.Finish();
   EXPECT_TRUE(over.overflowed());
   EXPECT_TRUE(over.frames().empty());  // all let go: the overlay decodes again
+  // Shrunk frames share strips of 8 (frame_cache.cc): 20 frames span three, and each keeps
+  // its own picture.
+  gaitkit::FrameCache strips(0.5, 20 * 57600);
+  for (int k = 0; k < 20; ++k) strips.Add(k, Pattern(k));
+  strips.Finish();
+  ASSERT_EQ(strips.frames().size(), 20u);
+  for (int k = 0; k < 20; ++k) {
+    EXPECT_EQ(strips.frames()[k].size(), cv::Size(160, 120)) << k;
+    EXPECT_NEAR(BarLeft(strips.frames()[k]), 3 * k, 1) << k;
+  }
   gaitkit::FrameCache order(0.5, 3 * 57600);
   EXPECT_THROW(order.Add(1, Pattern(1)), gaitkit::Error);  // frames must come in order
   EXPECT_THROW(gaitkit::FrameCache(-0.5, 1), gaitkit::Error);

@@ -5,5 +5,6 @@ gaitkit_add_library(video
   SOURCES
     frame_cache.cc
     frame_reader.cc
+    huge_page_allocator.cc
     piped_video_writer.cc
   DEPS gaitkit::util ${OpenCV_LIBS} Threads::Threads)

@@ -5,12 +5,17 @@
 #include <opencv2/imgproc.hpp>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/video/huge_page_allocator.h"
 
 namespace gaitkit {
 
 namespace {
 // Frames handed over but not yet shrunk (2.7 MB each at 720p, shared with the decoder's).
 constexpr std::size_t kQueueFrames = 8;
+// Shrunk frames are kept in strips of this many, one buffer each from HugePageAllocator:
+// a 640x360 frame alone (0.7 MB) is below a huge page, and 600 of them in fresh ordinary
+// memory page-faulted 170 000 times (perf, the 10 s 720p bench clip).
+constexpr int kStripFrames = 8;
 }  // namespace
 
 FrameCache::FrameCache(double scale, std::size_t budget_bytes)
@@ -75,11 +80,26 @@ void FrameCache::Keep(const cv::Mat& bgr) {
     overflowed_ = true;
     frames_.clear();
     frames_.shrink_to_fit();
+    strip_ = cv::Mat();
     used_bytes_ = 0;
     return;
   }
   used_bytes_ += bytes;
-  frames_.push_back(ResizeForOverlay(bgr, size));
+  if (size == bgr.size()) {
+    frames_.push_back(bgr);  // kept as decoded (scale 1): shared, not copied
+    return;
+  }
+  if (strip_.empty() || strip_used_ == kStripFrames || strip_.cols != size.width) {
+    strip_ = cv::Mat();
+    strip_.allocator = HugePageAllocator();
+    strip_.create(size.height * kStripFrames, size.width, bgr.type());
+    strip_used_ = 0;
+  }
+  // resize writes into the strip's rows in place (they have the size and type it asks for).
+  cv::Mat kept = strip_.rowRange(strip_used_ * size.height, (strip_used_ + 1) * size.height);
+  ++strip_used_;
+  cv::resize(bgr, kept, size, 0, 0, cv::INTER_AREA);
+  frames_.push_back(kept);
 }
 
 cv::Size OverlayFrameSize(cv::Size size, double scale) {

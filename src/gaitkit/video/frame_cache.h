@@ -59,7 +59,9 @@ class FrameCache {
   bool overflowed_ = false;
   bool keeping_ = true;  // false: an automatic scale of 1 (the overlay decodes again)
   int next_index_ = 0;
-  std::vector<cv::Mat> frames_;
+  std::vector<cv::Mat> frames_;  // shrunk ones: row ranges of strips (see Keep)
+  cv::Mat strip_;                // the strip being filled
+  int strip_used_ = 0;           // frames in it so far
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> queue_;  // handed over, not yet shrunk

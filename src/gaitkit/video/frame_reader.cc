@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gaitkit/util/error.h"
+#include "gaitkit/video/huge_page_allocator.h"
 
 namespace gaitkit {
 
@@ -32,31 +33,11 @@ FrameReader::~FrameReader() {
   thread_.join();
 }
 
-// handed_out_ is bounded (the queue and a few more: the frame being used, and one or two
-// released ones to reuse), so the reader keeps few buffers alive beyond the queue's own
-// (a 4K frame is 25 MB). A consumer that keeps many frames (the learning stretch, the
-// overlay's cache) holds buffers the reader then forgets about and replaces with new ones.
-constexpr std::size_t kSpareBuffers = 4;
-
-cv::Mat FrameReader::Recycled() {
-  for (auto it = handed_out_.begin(); it != handed_out_.end(); ++it) {
-    // A reference count of 1 is this list's own: every other copy is gone, and none can come
-    // back, since only this thread copies from the list. The acquire load orders the
-    // consumer's last reads of the buffer before our writes into it.
-    if (it->u != nullptr && __atomic_load_n(&it->u->refcount, __ATOMIC_ACQUIRE) == 1) {
-      cv::Mat frame = std::move(*it);
-      handed_out_.erase(it);
-      return frame;
-    }
-  }
-  return cv::Mat();
-}
-
 void FrameReader::Decode() {
   for (;;) {
-    // capture_.read writes into `frame` in place when its size and type fit (cv::Mat::create),
-    // so `frame` must be a buffer nobody else holds.
-    cv::Mat frame = Recycled();
+    // A buffer the allocator's pool had (released by whoever held it last) or a new one.
+    cv::Mat frame;
+    frame.allocator = HugePageAllocator();
     bool ok = false;
     try {
       ok = capture_.read(frame) && !frame.empty();
@@ -71,8 +52,6 @@ void FrameReader::Decode() {
     }
     changed_.wait(lock, [&] { return stop_ || queue_.size() < capacity_; });
     if (stop_) return;
-    if (handed_out_.size() >= capacity_ + kSpareBuffers) handed_out_.pop_front();
-    handed_out_.push_back(frame);
     queue_.push_back(std::move(frame));
     changed_.notify_all();
   }

@@ -4,8 +4,9 @@
 // bounded queue: decoding one frame overlaps tracking (or drawing) the previous one on the
 // second core. Frames come out in decode order whatever the thread timing, so results do not
 // depend on it; the queue holds at most `queue_frames` frames (2.7 MB each at 720p).
-// Frame buffers are recycled once nobody else holds them: a fresh 2.7 MB buffer per frame
-// page-faults on every write, which was ~10 % of `track`'s CPU on a 720p clip (perf).
+// Frame buffers come from HugePageAllocator, which reuses released ones: a fresh 2.7 MB
+// buffer per frame page-faults on every write, which was ~10 % of `track`'s CPU on a 720p
+// clip (perf).
 
 #include <condition_variable>
 #include <deque>
@@ -31,14 +32,13 @@ class FrameReader {
   double fps() const { return fps_; }
   int frame_count() const { return frame_count_; }  // 0 when unknown
 
-  // The next frame (a buffer the reader reuses only after every copy of it is released); false
-  // at the end of the
-  // video or at the first frame that fails to decode (a truncated or corrupt file).
+  // The next frame (its buffer is reused only after every copy of it is released); false at
+  // the end of the video or at the first frame that fails to decode (a truncated or corrupt
+  // file).
   bool Read(cv::Mat* frame);
 
  private:
   void Decode();
-  cv::Mat Recycled();  // a buffer handed out before and released since, or an empty Mat
 
   cv::VideoCapture capture_;
   int width_ = 0, height_ = 0, frame_count_ = 0;
@@ -47,7 +47,6 @@ class FrameReader {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> queue_;
-  std::deque<cv::Mat> handed_out_;  // the decoding thread's own references, oldest first
   bool finished_ = false, stop_ = false;
   std::thread thread_;  // last: started once everything above is set
 };
