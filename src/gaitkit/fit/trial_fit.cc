@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <map>
 #include <numbers>
 
@@ -90,6 +91,7 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
 
   const int hip_frame = PlanarLegFrames::FromChain(model.chain).hip;
   bool level_trunk_assumed = false;
+  std::vector<LegObservations> observations;
   for (const LegSpec& leg : model.legs) {
     LegObservations obs;
     obs.leg = leg.name;
@@ -162,16 +164,28 @@ TrialFit FitTrial(const TrialFitModel& model, const std::vector<MarkerRow>& rows
       m.confidence = r.confidence;
       obs.markers.push_back(m);
     }
-    out.legs.push_back(FitLeg(model.chain, obs, options));
+    observations.push_back(std::move(obs));
+  }
+  // The legs' fits share nothing (each its own markers and problem), so each runs on its own
+  // thread: on 2 cores the fit stage of a two-legged trial takes half the time. Each leg's
+  // result is its own solve's whatever the timing, and they are gathered in the subject's order.
+  std::vector<std::future<LegFitResult>> fits;
+  for (const LegObservations& obs : observations) {
+    fits.push_back(std::async(std::launch::async,
+                              [&model, &obs, &options] { return FitLeg(model.chain, obs, options); }));
+  }
+  for (std::size_t l = 0; l < fits.size(); ++l) {
+    out.legs.push_back(fits[l].get());
     const LegFitResult& fitted = out.legs.back();
+    const std::string& leg = model.legs[l].name;
     for (int s = 0; s < 3; ++s) {
       if (!fitted.length_fitted[s] && options.fit_link_lengths) {
-        out.warnings.push_back("leg '" + leg.name + "': " + model.link_names[s] + " " +
+        out.warnings.push_back("leg '" + leg + "': " + model.link_names[s] + " " +
                                fitted.length_notes[s]);
       }
     }
     if (!fitted.covariance_note.empty())
-      out.warnings.push_back("leg '" + leg.name + "': " + fitted.covariance_note);
+      out.warnings.push_back("leg '" + leg + "': " + fitted.covariance_note);
   }
   if (level_trunk_assumed) {
     out.warnings.push_back(

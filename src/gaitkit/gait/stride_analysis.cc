@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <sstream>
 
 #include "gaitkit/gait/frame_interpolation.h"
@@ -194,13 +195,27 @@ std::vector<std::vector<Phase>> DetectLegContacts(const GaitInput& input, const 
                                                   const Clip& clip, GaitAnalysis* out) {
   std::vector<std::vector<Phase>> phases;
   const int margin = options.event_margin_frames;
-  for (const LegTrack& leg : input.legs) {
-    LegGait g;
+  // Each foot's contacts on their own thread (the event-shape fit is most of the gait stage,
+  // and the feet share nothing); the results are gathered in leg order.
+  std::vector<LegGait> gaits(input.legs.size());
+  std::vector<std::future<ContactEvents>> contacts(input.legs.size());
+  for (std::size_t l = 0; l < input.legs.size(); ++l) {
+    const LegTrack& leg = input.legs[l];
+    LegGait& g = gaits[l];
     g.name = leg.name;
     for (const Eigen::Vector2d& p : leg.foot_m) g.foot_m.push_back(out->floor.Level(p));
     g.foot_measured = ObservedFraction(leg) >= options.min_observed_fraction;
     if (g.foot_measured) {
-      g.contacts = DetectContacts(input.time_s, g.foot_m, options.contact, leg.observed);
+      contacts[l] = std::async(std::launch::async, [&input, &g, &options, &leg] {
+        return DetectContacts(input.time_s, g.foot_m, options.contact, leg.observed);
+      });
+    }
+  }
+  for (std::size_t l = 0; l < input.legs.size(); ++l) {
+    const LegTrack& leg = input.legs[l];
+    LegGait& g = gaits[l];
+    if (g.foot_measured) {
+      g.contacts = contacts[l].get();
     } else {
       // No events from a guessed foot: the whole clip is one swing-less, stance-less phase.
       g.contacts.contact.assign(input.time_s.size(), false);
