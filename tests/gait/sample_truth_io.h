@@ -37,7 +37,7 @@ inline GaitInput TruthGaitInput(const std::string& sample) {
     const int frame = std::stoi(c[0]);
     if (!leg_index.count(c[2])) {
       leg_index[c[2]] = static_cast<int>(g.legs.size());
-      g.legs.push_back(LegTrack{c[2], {}, {}, {}, {}, {}});
+      g.legs.push_back(LegTrack{c[2], {}, {}, {}, {}, {}, {}});
     }
     LegTrack& leg = g.legs[leg_index[c[2]]];
     if (leg_index[c[2]] == 0) g.time_s.push_back(std::stod(c[1]));

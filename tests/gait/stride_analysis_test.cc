@@ -148,6 +148,66 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   EXPECT_THAT(named[0], ::testing::HasSubstr("up to 8 %"));
 }
 
+// Stride velocity comes only from hips the markers placed at both touchdowns (stress seed 7
+// scene 2: a hip bridged 30 mm behind the truth as the bird came into view made one stride
+// 8.7 % slow, silently). Here both hips stand still 30 mm behind over the first 21 frames
+// (0-0.333 s), as a fit's prior does there: the two strides that touch down in that stretch
+// get no velocity (and are not refused as a stop), a warning names them, and the mean over the
+// other strides is the walk's (0.414 m/s; 0.5 mm/s allows for the linear interpolation of the
+// hip's 2 mm sway between frames).
+TEST(StrideAnalysisTest, VelocityOnlyFromPlacedHips) {
+  const WalkSpec w;
+  const double v = w.stride_m / w.period_s;
+  GaitInput in = BuildWalk(w);
+  const int n = static_cast<int>(in.time_s.size()), hidden = 21;
+  for (LegTrack& leg : in.legs) {
+    const Eigen::Vector2d still = leg.hip_m[hidden] - Eigen::Vector2d(0.03, 0);
+    for (int k = 0; k < hidden; ++k) leg.hip_m[k] = still;
+  }
+  // Unmarked, the still hips refuse the left's first stride as "across a stop" and make the
+  // right's first 2.7 % fast.
+  const GaitAnalysis unmarked = AnalyseGait(in, GaitOptions{});
+  ASSERT_EQ(unmarked.kept_out.size(), 1u);
+  EXPECT_THAT(unmarked.kept_out[0].status, ::testing::HasSubstr("across a stop"));
+  for (const Stride& s : unmarked.strides) {
+    if (s.leg == 1 && s.touchdown_s < hidden / w.fps) {
+      EXPECT_GT(s.velocity_m_s / v - 1, 0.02);
+    }
+  }
+  for (LegTrack& leg : in.legs) {
+    leg.hip_observed.assign(n, true);
+    for (int k = 0; k < hidden; ++k) leg.hip_observed[k] = false;
+  }
+  const GaitAnalysis a = AnalyseGait(in, GaitOptions{});
+  int unmeasured = 0;
+  for (const Stride& s : a.strides) {
+    const bool early = s.touchdown_s < hidden / w.fps;
+    EXPECT_EQ(std::isnan(s.velocity_m_s), early) << "stride at " << s.touchdown_s << " s";
+    unmeasured += early;
+  }
+  EXPECT_EQ(unmeasured, 2);
+  EXPECT_EQ(a.summary.velocity_m_s.n, static_cast<int>(a.strides.size()) - 2);
+  EXPECT_NEAR(a.summary.velocity_m_s.mean, v, 0.0005);
+  EXPECT_TRUE(a.summary.velocity_over_whole_strides);
+  EXPECT_TRUE(a.kept_out.empty());  // the still stretch is no stop: it was not seen
+  bool named = false;
+  for (const std::string& s : a.warnings) {
+    if (s.find("velocity not measured for stride 0 of leg '" + a.legs[0].name) != std::string::npos)
+      named = s.find("stride 0 of leg '" + a.legs[1].name + "'") != std::string::npos;
+  }
+  EXPECT_TRUE(named) << ::testing::PrintToString(a.warnings);
+  // Hips placed only over frames 21-47 (0.35-0.78 s, about one stride: the sway nearly
+  // cancels): no stride has both touchdowns there, so the placed stretch's pace stands in
+  // (0.5 % for the sway between its ends, 0.4 mm).
+  for (LegTrack& leg : in.legs) {
+    for (int k = 0; k < n; ++k) leg.hip_observed[k] = k >= 21 && k <= 47;
+  }
+  const GaitAnalysis none = AnalyseGait(in, GaitOptions{});
+  EXPECT_EQ(none.summary.velocity_m_s.n, 0);
+  EXPECT_FALSE(none.summary.velocity_over_whole_strides);
+  EXPECT_NEAR(none.summary.velocity_m_s.mean, v, 0.005 * v);
+}
+
 // Leg 1 hovers 30 mm up the whole clip: the left's strides are measured, the right is named
 // with what was and was not measured, and double support (which needs the other foot) too.
 TEST(StrideAnalysisTest, FootThatNeverLands) {

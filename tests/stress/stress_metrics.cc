@@ -97,7 +97,7 @@ constexpr Shortfall kShortfalls[] = {
     // does warn "only 1 whole stride (stride 0 of leg 'left') ... no other stride checks it".
     // Cause not yet found (issue 12).
     {"stress_02", "stride_frequency_error", 0.042},  // 0.0273 (events from observed frames only, 3 strides again; 0.1351 at the h25 + h26 merge)
-    {"stress_02", "velocity_error", 0.013},  // 0.0084 (events from observed frames only; 0.01996 at the h25 + h26 merge)
+    {"stress_02", "velocity_error", 0.014},  // 0.0091 (stride velocity from placed hips only; 0.0084 before, 0.01996 at the h25 + h26 merge)
     {"stress_02", "duty_factor_error", 0.17},  // 0.108 (h25; 0.1442 when first run)
     {"stress_02", "bridged_visible_share", 0.15},  // 0.1 today
     // Since h25 a stride is excused only by a warning naming it: right stride 0 is 8 % short
@@ -118,9 +118,10 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
     // stress_09's knee_ankle_rms_deg entry (2.06) is gone: 0.94 with doubtful points vetted and
     // the one-pelvis gate on the far hip (h26).
+    // stress_11's velocity_error entry (0.025) is gone: 0.0004 with stride velocity from hips the
+    // markers placed (a hip bridged at a touchdown gave 0.0162).
     {"stress_10", "near_leg_missed_share", 0.09},  // 0.0596 (h26; 0.08085 before)
     {"stress_10", "duty_factor_error", 0.053},  // 0.0351 (h25 event rule; 0.06025 before)
-    {"stress_11", "velocity_error", 0.025},  // 0.0162 (floor from seen frames: 3 strides; 0.02343 h25)
 };
 
 const Shortfall* FindShortfall(const std::string& scene, const std::string& metric) {

@@ -487,10 +487,12 @@ LegFitResult CollectResult(const LegFitContext& c, const LegFitUnknowns& u,
           {a.chain_frame, Eigen::Vector2d::Zero(), 0.0, options.segment_angle_sigma_rad});
   }
   result.angle_bridged.assign(n, {true, true, true});
+  result.hip_bridged.assign(n, true);
   for (int k = 0; k < n; ++k) {
     const PoseDetermination d = DeterminePose(leg, frames, lengths, q[k], seen[k]);
     for (int j = 0; j < 3; ++j) result.angle_bridged[k][j] = !d.angle_determined[j];
     result.bridged[k] = !d.Determined();
+    result.hip_bridged[k] = !d.hip_determined;
   }
   const double stand_out =
       std::max(kHighResidualFactor * result.residual_median_m, options.marker_sigma_m);

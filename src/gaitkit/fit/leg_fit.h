@@ -107,6 +107,10 @@ struct LegFitResult {
   // Per frame, the pose not determined by the frame's observations: an angle or the hip
   // bridged, so the foot's position is the prior's too (not merely "a marker was missing").
   std::vector<bool> bridged;
+  // Per frame, the hip's position not determined by the frame's observations (its own hip
+  // marker, the other leg's, or a trunk marker): the prior carried it (gait velocity uses only
+  // the others).
+  std::vector<bool> hip_bridged;
   double rms_m = 0;                     // over all marker residuals
   int num_markers = 0;                  // marker residuals in rms_m (the kept ones)
   std::vector<int> rejected_markers;    // indices into the observations' markers: gross errors

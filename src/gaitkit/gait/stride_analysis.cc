@@ -110,7 +110,7 @@ GaitSummary Summarise(const std::vector<Stride>& strides) {
     stance.push_back(r.stance_s);
     swing.push_back(r.swing_s);
     duty.push_back(r.duty_factor);
-    velocity.push_back(r.velocity_m_s);
+    if (!std::isnan(r.velocity_m_s)) velocity.push_back(r.velocity_m_s);
     if (!std::isnan(r.double_support_fraction)) ds.push_back(r.double_support_fraction);
   }
   s.stride_length_m = MeanAndSd(length);
@@ -184,9 +184,18 @@ void LevelFloor(const GaitInput& input, const GaitOptions& options, GaitAnalysis
     out->floor.note = "floor levelling off: the sagittal X axis is taken as the floor";
   }
   out->hip_m.assign(n, Eigen::Vector2d::Zero());
-  for (const LegTrack& leg : input.legs) {
-    for (int k = 0; k < n; ++k)
-      out->hip_m[k] += out->floor.Level(leg.hip_m[k]) / static_cast<double>(input.legs.size());
+  out->hip_observed.assign(n, false);
+  for (int k = 0; k < n; ++k) {
+    Eigen::Vector2d seen_sum = Eigen::Vector2d::Zero(), all_sum = Eigen::Vector2d::Zero();
+    int seen = 0;
+    for (const LegTrack& leg : input.legs) {
+      const Eigen::Vector2d p = out->floor.Level(leg.hip_m[k]);
+      all_sum += p;
+      if (leg.hip_observed.empty() || leg.hip_observed[k]) seen_sum += p, ++seen;
+    }
+    out->hip_observed[k] = seen > 0;
+    out->hip_m[k] = seen > 0 ? Eigen::Vector2d(seen_sum / seen)
+                             : Eigen::Vector2d(all_sum / static_cast<double>(input.legs.size()));
   }
 }
 
@@ -299,9 +308,16 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
       s.stance_s = s.liftoff_s - s.touchdown_s;
       s.swing_s = s.next_touchdown_s - s.liftoff_s;
       s.duty_factor = s.stance_s / s.duration_s;
-      s.velocity_m_s = (InterpolateFrames(input.time_s, out->hip_m, s.next_touchdown_s).x() -
-                        InterpolateFrames(input.time_s, out->hip_m, s.touchdown_s).x()) /
-                       s.duration_s;
+      // The hip's displacement only from hips the markers placed at both touchdowns (stress
+      // seed 7 scene 2: a hip bridged 30 mm behind the truth as the bird came into view made
+      // one stride's velocity 8.7 % low, silently); else not measured.
+      s.velocity_m_s =
+          clip.Observed(out->hip_observed, s.touchdown_s, margin) &&
+                  clip.Observed(out->hip_observed, s.next_touchdown_s, margin)
+              ? (InterpolateFrames(input.time_s, out->hip_m, s.next_touchdown_s).x() -
+                 InterpolateFrames(input.time_s, out->hip_m, s.touchdown_s).x()) /
+                    s.duration_s
+              : kNaN;
       s.double_support_fraction = DoubleSupportFraction(input, phases, clip, margin, s);
       s.touchdown_by_threshold = before.ends_by_threshold;
       s.liftoff_by_threshold = a.ends_by_threshold;
@@ -348,11 +364,19 @@ void SummariseTrial(const GaitInput& input, GaitAnalysis* out) {
     step_length.push_back(s.length_m), step_duration.push_back(s.duration_s);
   out->summary.step_length_m = MeanAndSd(step_length);
   out->summary.step_duration_s = MeanAndSd(step_duration);
-  if (out->strides.empty()) {
-    // No whole stride: the hip's mean forward velocity over the clip stands in.
+  if (out->summary.velocity_m_s.n == 0) {
+    // No whole stride with its velocity measured: the hip's mean forward velocity between its
+    // first and last placed frames stands in (none placed twice: not measured).
     out->summary.velocity_over_whole_strides = false;
-    out->summary.velocity_m_s.mean = (out->hip_m.back().x() - out->hip_m.front().x()) /
-                                     (input.time_s.back() - input.time_s.front());
+    const auto& seen = out->hip_observed;
+    const auto first = std::find(seen.begin(), seen.end(), true);
+    const auto last = std::find(seen.rbegin(), seen.rend(), true);
+    const int a = static_cast<int>(first - seen.begin());
+    const int b = static_cast<int>(seen.size()) - 1 - static_cast<int>(last - seen.rbegin());
+    out->summary.velocity_m_s.mean =
+        first != seen.end() && b > a
+            ? (out->hip_m[b].x() - out->hip_m[a].x()) / (input.time_s[b] - input.time_s[a])
+            : kNaN;
     out->summary.velocity_m_s.n = 0;
   }
 }
@@ -538,10 +562,11 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   for (int d : dropped) out.dropped_strides += d;
   std::vector<std::string> names;
   for (const LegTrack& leg : input.legs) names.push_back(leg.name);
-  CheckStridesAgainstBody(names, input.time_s, out.hip_m, input.right_to_left ? -1.0 : 1.0,
+  CheckStridesAgainstBody(names, input.time_s, out.hip_m, out.hip_observed, input.right_to_left ? -1.0 : 1.0,
                           options.plausibility, &out.strides, &out.kept_out, &out.warnings);
   CheckStrides(names, options.contact.min_phase_s, options.plausibility, &out.strides,
                &out.kept_out, &out.warnings);
+  VelocityNotMeasuredWarnings(names, out.strides, &out.warnings);
   Steps(input, options, phases, clip, &out);
   CheckSteps(names, &out.steps, &out.warnings);
   SummariseTrial(input, &out);

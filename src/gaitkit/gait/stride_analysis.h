@@ -49,6 +49,7 @@ struct LegTrack {
   std::vector<Eigen::Vector2d> foot_m, hip_m;  // sagittal frame, per frame
   std::vector<Eigen::Vector3d> q_rad;          // θ2, θ3, θ4 per frame (may be empty)
   std::vector<bool> observed;                  // the foot seen in this frame; empty: always
+  std::vector<bool> hip_observed;              // the hip set by this frame's markers; empty: always
   // Per frame, which of θ2, θ3, θ4 were measured (not bridged by the fit's prior); empty:
   // all, always. Each angle's cycle curve uses its own measured frames only (a hidden foot
   // leaves the knee's curve whole).
@@ -132,7 +133,11 @@ struct LegGait {
 struct GaitAnalysis {
   FloorLine floor;
   std::vector<LegGait> legs;
-  std::vector<Eigen::Vector2d> hip_m;  // levelled, mean of the legs' hips
+  // Levelled, per frame: the mean of the legs' hips that frame's markers set (all legs' when
+  // none did), and whether any did. Bridged hips (the fit's prior across a gap, or before the
+  // bird came into view) can be tens of mm off and do not time the body.
+  std::vector<Eigen::Vector2d> hip_m;
+  std::vector<bool> hip_observed;
   std::vector<Stride> strides;         // whole strides used in the means, by leg then time
   std::vector<Stride> kept_out;        // whole strides refused or outliers, with their status
   std::vector<Step> steps;             // in time order

@@ -35,20 +35,34 @@ void PlausibilityOptions::Check() const {
 
 void CheckStridesAgainstBody(const std::vector<std::string>& legs,
                              const std::vector<double>& time_s,
-                             const std::vector<Eigen::Vector2d>& hip_m, double forward,
+                             const std::vector<Eigen::Vector2d>& hip_m,
+                             const std::vector<bool>& hip_observed, double forward,
                              const PlausibilityOptions& options, std::vector<Stride>* strides,
                              std::vector<Stride>* kept_out, std::vector<std::string>* warnings) {
   options.Check();
   const int n = static_cast<int>(std::min(time_s.size(), hip_m.size()));
   if (strides->empty() || n < 3) return;
+  auto seen = [&](int k) {
+    return hip_observed.empty() || (k < static_cast<int>(hip_observed.size()) && hip_observed[k]);
+  };
   std::vector<double> heights, velocities;
-  for (int k = 0; k < n; ++k) heights.push_back(hip_m[k].y());
-  for (const Stride& s : *strides) velocities.push_back(s.velocity_m_s);
-  const double median_height = Median(heights), median_velocity = Median(velocities);
+  int first_seen = -1, last_seen = -1;
+  for (int k = 0; k < n; ++k) {
+    if (!seen(k)) continue;
+    heights.push_back(hip_m[k].y());
+    if (first_seen < 0) first_seen = k;
+    last_seen = k;
+  }
+  if (last_seen <= first_seen) return;  // no hip placed twice: nothing to judge the body by
+  for (const Stride& s : *strides) {
+    if (!std::isnan(s.velocity_m_s)) velocities.push_back(s.velocity_m_s);
+  }
+  const double median_height = Median(heights);
+  const double median_velocity = velocities.empty() ? kNaN : Median(velocities);
   // The hip's own pace over the clip, to tell overground (it keeps pace with the strides)
   // from a belt (it stands still while the strides are the belt's).
-  const double hip_velocity =
-      forward * (hip_m[n - 1].x() - hip_m[0].x()) / (time_s[n - 1] - time_s[0]);
+  const double hip_velocity = forward * (hip_m[last_seen].x() - hip_m[first_seen].x()) /
+                              (time_s[last_seen] - time_s[first_seen]);
   const bool overground = median_velocity > 0 && hip_velocity > 0.5 * median_velocity;
   std::vector<Stride> kept;
   for (Stride& s : *strides) {
@@ -57,7 +71,9 @@ void CheckStridesAgainstBody(const std::vector<std::string>& legs,
     while (last > first && time_s[last] > s.next_touchdown_s) --last;
     std::string why;
     double lowest = 1e300;
-    for (int k = first; k <= last; ++k) lowest = std::min(lowest, hip_m[k].y());
+    for (int k = first; k <= last; ++k) {
+      if (seen(k)) lowest = std::min(lowest, hip_m[k].y());
+    }
     if (median_height > 0 && lowest < options.fall_height_fraction * median_height) {
       char b[160];
       std::snprintf(b, sizeof b, "across a fall: the hip dropped to %.0f mm, %s of its median %.0f mm",
@@ -71,6 +87,7 @@ void CheckStridesAgainstBody(const std::vector<std::string>& legs,
       for (int a = first, b = first; a <= last; ++a) {
         while (b < last && time_s[b] - time_s[a] < window_s) ++b;
         if (time_s[b] - time_s[a] < 0.5 * window_s) break;
+        if (!seen(a) || !seen(b)) continue;
         slowest = std::min(slowest, forward * (hip_m[b].x() - hip_m[a].x()) / (time_s[b] - time_s[a]));
       }
       if (slowest < options.stop_speed_fraction * median_velocity) {
@@ -92,6 +109,29 @@ void CheckStridesAgainstBody(const std::vector<std::string>& legs,
     kept_out->push_back(s);
   }
   *strides = std::move(kept);
+}
+
+void VelocityNotMeasuredWarnings(const std::vector<std::string>& legs,
+                                 const std::vector<Stride>& strides,
+                                 std::vector<std::string>* warnings) {
+  std::string named;
+  int measured = 0;
+  for (const Stride& s : strides) {
+    if (!std::isnan(s.velocity_m_s)) {
+      ++measured;
+      continue;
+    }
+    named += (named.empty() ? "" : ", ") + Describe(legs, s);
+  }
+  if (named.empty()) return;
+  warnings->push_back(
+      "velocity not measured for " + named +
+      ": the hip was not placed by markers at its touchdown or next touchdown (the fit bridged "
+      "it, e.g. before the bird came into view), and a bridged hip can be tens of mm off; the "
+      "mean velocity is over the other " + std::to_string(measured) + " stride(s)" +
+      (measured == 0 ? " (none: the clip's hip displacement between its first and last placed "
+                       "frames stands in)"
+                     : ""));
 }
 
 void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,

@@ -48,12 +48,21 @@ void CheckStrides(const std::vector<std::string>& leg_names, double min_phase_s,
                   const PlausibilityOptions& options, std::vector<Stride>* strides,
                   std::vector<Stride>* kept_out, std::vector<std::string>* warnings);
 
+// One warning naming each stride whose velocity is not measured (NaN: the hip was not placed
+// by markers at one of its touchdowns), saying over how many strides the mean velocity is.
+void VelocityNotMeasuredWarnings(const std::vector<std::string>& leg_names,
+                                 const std::vector<Stride>& strides,
+                                 std::vector<std::string>* warnings);
+
 // Keeps out the strides during which the body fell or stopped (issue 12: such a stride is not
 // a stride of the walk, whatever its length): `hip_m` is the levelled hip path (Y the height
-// above the floor) at `time_s`, `forward` +1 or -1 the direction of travel along X.
+// above the floor) at `time_s`, `forward` +1 or -1 the direction of travel along X, and
+// `hip_observed` the frames whose hip the markers placed (empty: all): only those are looked
+// at (a bridged hip standing still before the bird came into view is no stop).
 void CheckStridesAgainstBody(const std::vector<std::string>& leg_names,
                              const std::vector<double>& time_s,
-                             const std::vector<Eigen::Vector2d>& hip_m, double forward,
+                             const std::vector<Eigen::Vector2d>& hip_m,
+                             const std::vector<bool>& hip_observed, double forward,
                              const PlausibilityOptions& options, std::vector<Stride>* strides,
                              std::vector<Stride>* kept_out, std::vector<std::string>* warnings);
 

@@ -14,6 +14,10 @@ GaitInput GaitInputFromFit(const std::vector<MarkerSpec>& markers, const TrialFi
     t.foot_m = leg.foot_m;
     t.hip_m = leg.hip_m;
     t.q_rad = leg.q;
+    if (leg.hip_bridged.size() == static_cast<std::size_t>(n)) {
+      t.hip_observed.resize(n);
+      for (int k = 0; k < n; ++k) t.hip_observed[k] = !leg.hip_bridged[k];
+    }
     // Angles the fit's prior bridged (the frame's markers did not determine them) are not
     // observations; per angle where the fit says which, else the whole frame.
     if (leg.angle_bridged.size() == static_cast<std::size_t>(n)) {

@@ -54,7 +54,8 @@ const char* const kGaitDefinitions =
     "touchdown of the other foot, step length the forward distance between their footprints; "
     "duty factor: stance time / stride time; double support: the part of a stride with this "
     "foot and another foot down; velocity: the hip's forward displacement over each whole "
-    "stride / its duration; means and SDs (n - 1) over whole strides of all legs, partial or "
+    "stride / its duration, from hips the markers placed at both touchdowns (a stride whose "
+    "hip was bridged there has none); means and SDs (n - 1) over whole strides of all legs, partial or "
     "unobserved strides dropped; table1 follows the source paper: step length = stride length, "
     "step frequency = stride frequency, step velocity = their product";
 
