@@ -106,6 +106,27 @@ TEST(SynthRunTest, WritesVideoViewsAndTruthThatAgree) {
   EXPECT_EQ(fs::last_write_time(out / "truth.json"), before);
 }
 
+// The same scene renders to the same video, frame for frame and byte for byte: the tests
+// that render their scenes must see one video, not a new encoding each run (OpenCV's avc1
+// writer gave three different encodings of one scene's identical frames in three runs, pixels
+// up to 44 levels apart, and a test's duty factor moved by 0.012 between them).
+TEST(SynthRunTest, SameSceneRendersTheSameVideo) {
+  const fs::path scene_file = WriteScene("again", SceneText());
+  std::vector<std::vector<cv::Mat>> videos;
+  for (const char* name : {"first", "second"}) {
+    const fs::path out = scene_file.parent_path() / name;
+    RunSynth(LoadScene(scene_file), {out, false});
+    cv::VideoCapture video((out / "video.mp4").string());
+    ASSERT_TRUE(video.isOpened());
+    videos.emplace_back();
+    for (cv::Mat frame; video.read(frame);) videos.back().push_back(frame.clone());
+  }
+  ASSERT_EQ(videos[0].size(), 26u);
+  ASSERT_EQ(videos[1].size(), videos[0].size());
+  for (std::size_t k = 0; k < videos[0].size(); ++k)
+    EXPECT_EQ(cv::norm(videos[0][k], videos[1][k], cv::NORM_INF), 0.0) << "frame " << k;
+}
+
 TEST(SynthRunTest, ImpossibleSceneFailsBeforeWritingAnything) {
   const fs::path scene_file =
       WriteScene("impossible",

@@ -3,9 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <optional>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "gaitkit/dynamics/metabolic.h"
 #include "gaitkit/io/trial_tables.h"
@@ -204,21 +202,19 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
 
   // The video goes to a temporary name and is moved into place once complete.
   const fs::path video_tmp = dir / "video.tmp-gaitkit.mp4";
-  // A scene that states its H.264 quality (imaging.crf) is encoded by x264 at that CRF (the
-  // stress scenes span 18-30); otherwise OpenCV's avc1 writer, as every earlier scene was.
+  // Encoded by x264 (preset medium) through ffmpeg at the scene's CRF (imaging.crf; the
+  // stress scenes span 18-30), else at 23, the CRF OpenCV's avc1 writer used for every earlier
+  // scene. Not through OpenCV's writer any more: inside gaitkit its output for identical frames
+  // changed from run to run (three different encodings of tests/data/scenes/
+  // dove_long_legs_fast.yaml in a row, pixels up to 44 levels apart; the frames themselves
+  // byte-identical), so a rendered test scene was a different video each run and its duty
+  // factor moved 0.012 (a CI run failed at 0.0203 over a 0.02 tolerance). ffmpeg's x264 gives
+  // the same bytes for the same frames.
   const cv::Size frame_size(scene.camera.model.width_px, scene.camera.model.height_px);
-  std::optional<cv::VideoWriter> writer;
-  std::optional<PipedVideoWriter> piped;
-  if (scene.imaging.crf > 0) {
-    VideoEncoderOptions encoder;
-    encoder.preset = "medium";
-    encoder.crf = scene.imaging.crf;
-    piped.emplace(video_tmp, frame_size, scene.camera.fps, encoder);
-  } else {
-    writer.emplace(video_tmp.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
-                   scene.camera.fps, frame_size);
-    Check(writer->isOpened(), video.string() + ": cannot open an H.264 (avc1) writer");
-  }
+  VideoEncoderOptions encoder;
+  encoder.preset = "medium";
+  encoder.crf = scene.imaging.crf > 0 ? scene.imaging.crf : 23;
+  PipedVideoWriter piped(video_tmp, frame_size, scene.camera.fps, encoder);
   std::vector<MarkerRow> marker_rows;
   std::vector<JointRow> joint_rows;
   int visible = 0;
@@ -227,11 +223,7 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
   for (int f = 0; f < frames; ++f) {
     FrameTruth truth;
     const cv::Mat image = renderer.RenderFrame(f, &truth);
-    if (piped) {
-      piped->Write(image);
-    } else {
-      writer->write(image);
-    }
+    piped.Write(image);
     for (const MarkerTruth& m : truth.markers) {
       const MarkerSpec& spec = scene.subject.markers[m.marker];
       const bool seen = m.in_image && m.visible_fraction >= kVisibleFraction;
@@ -254,11 +246,7 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
     }
     progress.Update(f + 1);
   }
-  if (piped) {
-    piped->Close();
-  } else {
-    writer->release();
-  }
+  piped.Close();
   fs::rename(video_tmp, video, ec);
   Check(!ec, video.string() + ": cannot move the finished video into place: " + ec.message());
 

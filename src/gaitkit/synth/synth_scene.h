@@ -68,8 +68,9 @@ struct SceneImaging {
   double lighting_amplitude = 0.06;  // slow change of the overall brightness
   double lighting_period_s = 2.5;
   double wall_distance_m = 0.35;  // the back wall behind the walking plane
-  // H.264 constant quality (x264's CRF, 0-51, lower is better) of video.mp4; 0: OpenCV's avc1
-  // writer at its own default quality (what every scene without the key was rendered with).
+  // H.264 constant quality (x264's CRF, 1-51, lower is better) of video.mp4; 0: CRF 23 (the
+  // quality of OpenCV's avc1 writer, which rendered every scene without the key until it was
+  // found to encode the same frames differently from run to run).
   int crf = 0;
 };
 
