@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <set>
 #include <utility>
 #include <vector>
 #include <opencv2/imgproc.hpp>
@@ -113,15 +114,22 @@ TEST(HugePageAllocator, ReusesReleasedBuffersAndNeverHeldOnes) {
   cv::Mat small = make(10, 10);
   small.setTo(cv::Scalar(7, 7, 7));
   EXPECT_EQ(cv::sum(small)[0], 700);
-  // Beyond the pool's bound, released buffers are freed, not kept: 4 MiB rounded buffers,
-  // twice the bound's worth released, then as many taken again (under the sanitizer build a
-  // buffer freed twice, or pooled and freed, is a reported failure here).
+  // Twice the pool's bound released (720p frames take 4 MiB each, rounded to huge pages):
+  // the pool keeps the bound's worth, 64, and hands every one of them out again (the rest are
+  // freed; the system may or may not give their addresses back). Under the sanitizer build a
+  // buffer freed twice, or pooled and freed, is a reported failure here as well.
+  const std::size_t pooled = gaitkit::kPooledBytes / (std::size_t{4} << 20);
   std::vector<cv::Mat> many;
-  const std::size_t count = 2 * gaitkit::kPooledBytes / (std::size_t{4} << 20);
-  for (std::size_t k = 0; k < count; ++k) many.push_back(make(720, 1280));
+  for (std::size_t k = 0; k < 2 * pooled; ++k) many.push_back(make(720, 1280));
+  std::set<const uchar*> released;
+  for (const cv::Mat& m : many) released.insert(m.data);
   many.clear();
-  for (std::size_t k = 0; k < count; ++k) many.push_back(make(720, 1280));
-  EXPECT_EQ(many.size(), count);
+  std::size_t reused = 0;
+  for (std::size_t k = 0; k < 2 * pooled; ++k) {
+    many.push_back(make(720, 1280));
+    reused += released.count(many.back().data);
+  }
+  EXPECT_GE(reused, pooled);
 }
 
 // A frame's buffer is reused only once every copy of it is gone: frames the consumer keeps

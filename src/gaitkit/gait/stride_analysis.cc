@@ -148,9 +148,10 @@ void CheckGaitInput(const GaitInput& input) {
   for (const LegTrack& leg : input.legs) {
     Check(static_cast<int>(leg.foot_m.size()) == n && static_cast<int>(leg.hip_m.size()) == n &&
               (leg.q_rad.empty() || static_cast<int>(leg.q_rad.size()) == n) &&
-              (leg.observed.empty() || static_cast<int>(leg.observed.size()) == n),
+              (leg.observed.empty() || static_cast<int>(leg.observed.size()) == n) &&
+              (leg.hip_observed.empty() || static_cast<int>(leg.hip_observed.size()) == n),
           "gait: leg '" + leg.name +
-              "' needs a foot and hip position (and angles, observed "
+              "' needs a foot and hip position (and angles, observed and hip-observed "
               "flags when given) for each of the " +
               std::to_string(n) + " frames");
     for (int k = 0; k < n; ++k) {
@@ -368,15 +369,7 @@ void SummariseTrial(const GaitInput& input, GaitAnalysis* out) {
     // No whole stride with its velocity measured: the hip's mean forward velocity between its
     // first and last placed frames stands in (none placed twice: not measured).
     out->summary.velocity_over_whole_strides = false;
-    const auto& seen = out->hip_observed;
-    const auto first = std::find(seen.begin(), seen.end(), true);
-    const auto last = std::find(seen.rbegin(), seen.rend(), true);
-    const int a = static_cast<int>(first - seen.begin());
-    const int b = static_cast<int>(seen.size()) - 1 - static_cast<int>(last - seen.rbegin());
-    out->summary.velocity_m_s.mean =
-        first != seen.end() && b > a
-            ? (out->hip_m[b].x() - out->hip_m[a].x()) / (input.time_s[b] - input.time_s[a])
-            : kNaN;
+    out->summary.velocity_m_s.mean = PlacedHipPace(input.time_s, out->hip_m, out->hip_observed);
     out->summary.velocity_m_s.n = 0;
   }
 }

@@ -42,27 +42,20 @@ void CheckStridesAgainstBody(const std::vector<std::string>& legs,
   options.Check();
   const int n = static_cast<int>(std::min(time_s.size(), hip_m.size()));
   if (strides->empty() || n < 3) return;
-  auto seen = [&](int k) {
-    return hip_observed.empty() || (k < static_cast<int>(hip_observed.size()) && hip_observed[k]);
-  };
+  // The hip's own pace over the clip, to tell overground (it keeps pace with the strides)
+  // from a belt (it stands still while the strides are the belt's).
+  const double hip_velocity = forward * PlacedHipPace(time_s, hip_m, hip_observed);
+  if (std::isnan(hip_velocity)) return;  // no hip placed twice: nothing to judge the body by
+  auto seen = [&](int k) { return hip_observed.empty() || hip_observed[k]; };
   std::vector<double> heights, velocities;
-  int first_seen = -1, last_seen = -1;
   for (int k = 0; k < n; ++k) {
-    if (!seen(k)) continue;
-    heights.push_back(hip_m[k].y());
-    if (first_seen < 0) first_seen = k;
-    last_seen = k;
+    if (seen(k)) heights.push_back(hip_m[k].y());
   }
-  if (last_seen <= first_seen) return;  // no hip placed twice: nothing to judge the body by
   for (const Stride& s : *strides) {
     if (!std::isnan(s.velocity_m_s)) velocities.push_back(s.velocity_m_s);
   }
   const double median_height = Median(heights);
   const double median_velocity = velocities.empty() ? kNaN : Median(velocities);
-  // The hip's own pace over the clip, to tell overground (it keeps pace with the strides)
-  // from a belt (it stands still while the strides are the belt's).
-  const double hip_velocity = forward * (hip_m[last_seen].x() - hip_m[first_seen].x()) /
-                              (time_s[last_seen] - time_s[first_seen]);
   const bool overground = median_velocity > 0 && hip_velocity > 0.5 * median_velocity;
   std::vector<Stride> kept;
   for (Stride& s : *strides) {
@@ -109,6 +102,17 @@ void CheckStridesAgainstBody(const std::vector<std::string>& legs,
     kept_out->push_back(s);
   }
   *strides = std::move(kept);
+}
+
+double PlacedHipPace(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& hip_m,
+                     const std::vector<bool>& hip_observed) {
+  const int n = static_cast<int>(std::min(time_s.size(), hip_m.size()));
+  auto seen = [&](int k) { return hip_observed.empty() || hip_observed[k]; };
+  int a = 0, b = n - 1;
+  while (a < n && !seen(a)) ++a;
+  while (b > a && !seen(b)) --b;
+  if (b <= a) return kNaN;
+  return (hip_m[b].x() - hip_m[a].x()) / (time_s[b] - time_s[a]);
 }
 
 void VelocityNotMeasuredWarnings(const std::vector<std::string>& legs,

@@ -48,6 +48,11 @@ void CheckStrides(const std::vector<std::string>& leg_names, double min_phase_s,
                   const PlausibilityOptions& options, std::vector<Stride>* strides,
                   std::vector<Stride>* kept_out, std::vector<std::string>* warnings);
 
+// The hip's forward pace (X per second, in `hip_m`'s frame) between its first and last frames
+// the markers placed (`hip_observed`; empty: every frame); NaN when fewer than two are.
+double PlacedHipPace(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& hip_m,
+                     const std::vector<bool>& hip_observed);
+
 // One warning naming each stride whose velocity is not measured (NaN: the hip was not placed
 // by markers at one of its touchdowns), saying over how many strides the mean velocity is.
 void VelocityNotMeasuredWarnings(const std::vector<std::string>& leg_names,

@@ -213,7 +213,7 @@ SynthReport RunSynth(const LoadedScene& loaded, const SynthOptions& options) {
   const cv::Size frame_size(scene.camera.model.width_px, scene.camera.model.height_px);
   VideoEncoderOptions encoder;
   encoder.preset = "medium";
-  encoder.crf = scene.imaging.crf > 0 ? scene.imaging.crf : 23;
+  if (scene.imaging.crf > 0) encoder.crf = scene.imaging.crf;  // else its default, 23
   PipedVideoWriter piped(video_tmp, frame_size, scene.camera.fps, encoder);
   std::vector<MarkerRow> marker_rows;
   std::vector<JointRow> joint_rows;

@@ -89,7 +89,7 @@ void FrameCache::Keep(const cv::Mat& bgr) {
     frames_.push_back(bgr);  // kept as decoded (scale 1): shared, not copied
     return;
   }
-  if (strip_.empty() || strip_used_ == kStripFrames || strip_.cols != size.width) {
+  if (strip_.empty() || strip_used_ == kStripFrames) {
     strip_ = cv::Mat();
     strip_.allocator = HugePageAllocator();
     strip_.create(size.height * kStripFrames, size.width, bgr.type());
