@@ -49,16 +49,21 @@ int BarLeft(const cv::Mat& image) {
   return -1;
 }
 
-// kFrames pattern frames at 30 fps through the ffmpeg-piped writer.
-void WritePatternClip(const fs::path& file) {
-  gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0);
+// kFrames pattern frames at 30 fps through the ffmpeg-piped writer (BGR down the pipe, or
+// I420 converted in-process, as the overlay does).
+void WritePatternClip(const fs::path& file, bool i420 = false) {
+  gaitkit::VideoEncoderOptions options;
+  options.convert_to_i420 = i420;
+  gaitkit::PipedVideoWriter writer(file, {kWidth, kHeight}, 30.0, options);
   for (int k = 0; k < kFrames; ++k) writer.Write(Pattern(k));
   writer.Close();
 }
 
-TEST(VideoIo, WrittenFramesReadBackInOrderAndClose) {
+class VideoIoPipe : public ::testing::TestWithParam<bool> {};
+
+TEST_P(VideoIoPipe, WrittenFramesReadBackInOrderAndClose) {
   const fs::path dir = TempDir(), file = dir / "clip.mp4";
-  WritePatternClip(file);
+  WritePatternClip(file, GetParam());
   gaitkit::FrameReader reader(file, 3);  // a short queue: the decoder waits for the reader
   EXPECT_EQ(reader.width(), kWidth);
   EXPECT_EQ(reader.height(), kHeight);
@@ -78,6 +83,11 @@ TEST(VideoIo, WrittenFramesReadBackInOrderAndClose) {
   EXPECT_EQ(k, kFrames);
   fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(BgrAndI420, VideoIoPipe, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) {
+                           return p.param ? "I420" : "Bgr";
+                         });
 
 // The frame allocator (huge_page_allocator.h): a released frame-sized buffer is handed out
 // again (no fresh pages), one still held never is, and small buffers and the pool's bound

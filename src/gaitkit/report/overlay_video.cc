@@ -60,7 +60,9 @@ int WriteOverlayVideo(const Subject& subject, const WalkingPlane& plane, const T
       if (!done) fs::remove(path, ec);
     }
   } tmp_guard{tmp};
-  PipedVideoWriter writer(tmp, size, fps > 0 ? fps : 30.0);
+  VideoEncoderOptions encoder;
+  encoder.convert_to_i420 = true;
+  PipedVideoWriter writer(tmp, size, fps > 0 ? fps : 30.0, encoder);
 
   const PlanarLeg leg_geometry = PlanarLeg::FromChain(subject.chain);
   const PlanarLegFrames frames = PlanarLegFrames::FromChain(subject.chain);

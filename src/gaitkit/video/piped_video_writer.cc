@@ -16,6 +16,8 @@
 #include <sstream>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 #include "gaitkit/util/error.h"
 
 extern char** environ;
@@ -67,9 +69,10 @@ PipedVideoWriter::PipedVideoWriter(const std::filesystem::path& out, cv::Size si
       throw Error(out.string() + ": cannot open a pipe to ffmpeg: " + std::strerror(errno));
     }
     fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups per 2.7 MB frame; best effort
+    i420_ = options.convert_to_i420;
     const std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error",
                                            "-nostats", "-y", "-f", "rawvideo", "-pix_fmt",
-                                           "bgr24", "-video_size",
+                                           i420_ ? "yuv420p" : "bgr24", "-video_size",
                                            std::to_string(size.width) + "x" +
                                                std::to_string(size.height),
                                            "-framerate", FormatFps(fps), "-i", "pipe:0", "-an",
@@ -138,6 +141,7 @@ void PipedVideoWriter::Feed() {
   sigemptyset(&pipe_signal);
   sigaddset(&pipe_signal, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &pipe_signal, nullptr);
+  cv::Mat i420;  // reused: the pipe write has copied it before the next conversion
   for (;;) {
     cv::Mat frame;
     {
@@ -151,6 +155,9 @@ void PipedVideoWriter::Feed() {
     bool ok = true;
     if (fallback_) {
       fallback_->write(frame);
+    } else if (i420_) {
+      cv::cvtColor(frame, i420, cv::COLOR_BGR2YUV_I420);  // one (w, h * 3 / 2) plane set
+      ok = WriteAll(i420.data, i420.total() * i420.elemSize());
     } else {
       ok = WriteAll(frame.data, frame.total() * frame.elemSize());
     }

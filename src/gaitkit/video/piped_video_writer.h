@@ -25,6 +25,12 @@ struct VideoEncoderOptions {
   std::string preset = "ultrafast";  // x264's speed/size trade-off
   int crf = 23;                     // x264's constant quality (lower: better, bigger)
   int queue_frames = 4;             // frames waiting for the encoder
+  // Frames go down the pipe as I420 (4:2:0 YUV, BT.601 studio range), converted here by
+  // OpenCV's vectorised conversion, rather than as BGR for ffmpeg's swscale to convert: half
+  // the bytes, and swscale's BGR input path was a third of the overlay encoder's time (600
+  // frames at 640x360: 0.62 s with BGR in, 0.44 s with I420 in). Off for the synthetic
+  // renderer, whose videos (and so the stress suite's measured sizes) stay the same encoding.
+  bool convert_to_i420 = false;
 };
 
 class PipedVideoWriter {
@@ -54,6 +60,7 @@ class PipedVideoWriter {
 
   std::filesystem::path out_, log_;
   cv::Size size_;
+  bool i420_ = false;
   std::string encoder_;
   int pid_ = -1, pipe_fd_ = -1;
   std::unique_ptr<cv::VideoWriter> fallback_;
