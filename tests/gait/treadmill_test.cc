@@ -138,6 +138,37 @@ TEST(TreadmillTest, OvergroundIsNotATreadmillAndIsLeftUntouched) {
   EXPECT_FALSE(EstimateTreadmill(OnBelt(w, {0.48}, 0.1e-3, 9), none).treadmill);
 }
 
+// The hip's pace that tells a belt from walking comes from the frames its markers placed: a
+// bridged stretch (the fit's prior, here held 2 m ahead for the clip's first third, as a hip
+// bridged from a far-off pose) must not make the hip look as if it walked out of view. With
+// every frame counted, that hip reads as moving at 380 mm/s, over half the belt's 480.
+TEST(TreadmillTest, TheHipPaceComesFromPlacedHipsOnly) {
+  const WalkSpec w = LongWalk();
+  GaitInput lab = OnBelt(w, {0.48}, 0.1e-3, 11);
+  const std::size_t n = lab.time_s.size(), bridged = n / 3;
+  for (LegTrack& leg : lab.legs) {
+    leg.hip_observed.assign(n, true);
+    const Eigen::Vector2d prior = leg.hip_m[bridged] + Eigen::Vector2d(2.0, 0);
+    for (std::size_t k = 0; k < bridged; ++k) leg.hip_m[k] = prior, leg.hip_observed[k] = false;
+  }
+  const TreadmillEstimate e = EstimateTreadmill(lab, TreadmillOptions{});
+  EXPECT_TRUE(e.treadmill) << e.decision;
+  // The drift of the placed hips: the belt's 480 less the walking speed (~414 mm/s).
+  EXPECT_NEAR(e.hip_speed_m_s, 0.4136 - 0.48, 0.01);
+  EXPECT_NEAR(e.belt_speed_m_s, 0.48, 0.005 * 0.48);
+
+  // No hip placed at all: the pace is not measured, and the decision says so instead of
+  // printing a number.
+  for (LegTrack& leg : lab.legs) leg.hip_observed.assign(n, false);
+  const TreadmillEstimate none = EstimateTreadmill(lab, TreadmillOptions{});
+  EXPECT_FALSE(none.treadmill);
+  EXPECT_TRUE(std::isnan(none.hip_speed_m_s));
+  EXPECT_THAT(none.decision, HasSubstr("no hip was placed by its markers"));
+  // A mask of the wrong length is refused, naming the leg.
+  lab.legs[0].hip_observed.assign(n - 1, true);
+  EXPECT_THROW(EstimateTreadmill(lab, TreadmillOptions{}), Error);
+}
+
 TEST(TreadmillTest, AStatedBeltSpeedIsUsedAndCheckedAgainstTheFeet) {
   const WalkSpec w = LongWalk();
   const GaitInput lab = OnBelt(w, {0.48}, 0.1e-3, 10);

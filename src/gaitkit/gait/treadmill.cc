@@ -3,6 +3,7 @@
 #include <map>
 
 #include "gaitkit/fit/planar_leg_model.h"
+#include "gaitkit/gait/stride_plausibility.h"
 #include "gaitkit/util/number_format.h"
 #include "gaitkit/util/units.h"
 
@@ -90,6 +91,8 @@ TreadmillEstimate EstimateTreadmill(const GaitInput& in, const TreadmillOptions&
     Check(static_cast<int>(leg.foot_m.size()) == n && static_cast<int>(leg.hip_m.size()) == n &&
               (leg.observed.empty() || static_cast<int>(leg.observed.size()) == n),
           "treadmill: leg '" + leg.name + "' needs a foot and hip position for each frame");
+    Check(leg.hip_observed.empty() || static_cast<int>(leg.hip_observed.size()) == n,
+          "treadmill: leg '" + leg.name + "' needs its hip_observed mask for each frame");
   }
   const double dt = (in.time_s.back() - in.time_s.front()) / (n - 1);
   TreadmillEstimate est;
@@ -98,10 +101,16 @@ TreadmillEstimate EstimateTreadmill(const GaitInput& in, const TreadmillOptions&
                                                     : "given";
   est.speed_m_s.assign(n, 0.0);
   est.displacement_m.assign(n, 0.0);
+  // The hip's pace from the frames its markers placed: a bridged hip is the fit's prior (an
+  // unseen stretch at the clip's start drawn from the first placed pose, stress scene 2 of
+  // seed 7), whose drift would read as the body moving, or not.
   double hip_speed = 0;
-  for (const LegTrack& leg : in.legs)
-    hip_speed += (leg.hip_m.back().x() - leg.hip_m.front().x()) / (in.time_s.back() - in.time_s.front());
-  est.hip_speed_m_s = in.legs.empty() ? kNaN : hip_speed / in.legs.size();
+  int hips = 0;
+  for (const LegTrack& leg : in.legs) {
+    const double pace = PlacedHipPace(in.time_s, leg.hip_m, leg.hip_observed);
+    if (std::isfinite(pace)) hip_speed += pace, ++hips;
+  }
+  est.hip_speed_m_s = hips == 0 ? kNaN : hip_speed / hips;
   if (options.mode == TreadmillMode::kNone) {
     est.decision = "treadmill: none (stated): the paths are taken as overground";
     return est;
@@ -125,11 +134,13 @@ TreadmillEstimate EstimateTreadmill(const GaitInput& in, const TreadmillOptions&
     if (!backward || !hip_in_view) {
       std::snprintf(why, sizeof why,
                     "no treadmill: the feet's most common velocity is %s mm/s (%d of %d "
-                    "foot-frames within %.0f mm/s of it, %d of them at rest) and the hip moves "
-                    "at %s mm/s",
+                    "foot-frames within %.0f mm/s of it, %d of them at rest) and %s",
                     Mm(common.velocity_m_s).c_str(), common.votes, common.samples,
                     options.match_speed_m_s * 1000, common.votes_at_rest,
-                    Mm(est.hip_speed_m_s).c_str());
+                    std::isnan(est.hip_speed_m_s)
+                        ? "no hip was placed by its markers in two frames (its pace, which "
+                          "tells a belt from walking, is not measured)"
+                        : ("the hip moves at " + Mm(est.hip_speed_m_s) + " mm/s").c_str());
       est.decision = why;
       return est;
     }
