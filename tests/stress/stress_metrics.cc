@@ -112,7 +112,7 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_07", "bridged_visible_share", 0.15},  // 0.0954 (h26; 0.1867 h22)
     {"stress_08", "near_leg_missed_share", 0.14},  // 0.0908 (h26; 0.108 before)
     {"stress_08", "bridged_visible_share", 0.19},  // 0.1206 (h26; 0.1631 h22)
-    {"stress_09", "confident_wrong_points", 5},  // 3 today
+    {"stress_09", "confident_wrong_points", 4},  // 2 today (was 3; 4 counting the knee out of view, 3.2 px)
     {"stress_09", "near_leg_missed_share", 0.15},  // 0.0966 (h26; 0.256 before)
     {"stress_09", "stride_frequency_error", 0.027},  // 0.01796 (1 stride: floor from seen frames; before, no stride)
     {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
@@ -173,7 +173,10 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
         near_found += confidence >= 0.5;
       }
     }
-    if (!visible || !t.in_image) continue;
+    // Every reported point counts, its marker in the image or not: a point reported inside the
+    // image for a marker outside it is as wrong as any (seed-7 scene 10: an ankle out of view
+    // reported 40-53 px off with confidence 1 was missed while only markers in view counted).
+    if (!visible) continue;
     const double error = std::hypot(markers.Number(r, "u_px") - t.u, markers.Number(r, "v_px") - t.v);
     m.points.emplace_back(confidence, error);
     if (confidence >= 0.5) {

@@ -240,9 +240,14 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       // yet: its blob may be a fringe of another colour (the seed-99 calibration scenes' only
       // confident points beyond 3 px were such, a far hip hidden behind the body picked up in
       // the whole frame). Below 0.5 until a second frame follows it.
+      // Nor does a blob whose hue lies about as near another marker's colour as its own: it
+      // may be that marker, or a blend at its rim (seed-7 scene 10: a magenta foot entering
+      // the view, hue 174 between its gate's 168 and a red ankle's 179, was taken for the
+      // ankle, out of view, and reported 40-53 px off with confidence 1).
       const double confidence =
-          st.found_streak < 2 ? std::min(best->confidence, kUnconfirmedConfidence)
-                              : best->confidence;
+          st.found_streak < 2 || BetweenColours(i, *best)
+              ? std::min(best->confidence, kUnconfirmedConfidence)
+              : best->confidence;
       out[i] = {true, best->centre_px, confidence};
       predicted[i] = prediction.has_value();
       st.before_last = st.missed == 0 ? st.last : std::nullopt;
@@ -255,6 +260,25 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   ResolveSharedBlobs(&out, predicted);
   ResolveLinkConflicts(&out);
   return out;
+}
+
+bool ColorMarkerTracker::BetweenColours(std::size_t i, const ColorBlob& blob) const {
+  // Nearer its own colour by less than a quarter of the two distances' sum, i.e. more than
+  // 3/8 of the way to the other: against a neighbour 15 hue units away (the closest of the
+  // stress suite's hue sets) a blob within 5.6 of its own hue passes. The margin was the
+  // smallest that caught the seed-7 scene-10 ankle (40 % of the way): on the 18 stress
+  // scenes at hand (seeds 12 and 7) confident points beyond 3 px went 11 -> 6, wholly visible
+  // markers given >= 0.5 94.34 -> 94.02 %. Markers of (nearly) one colour are told apart by
+  // position only, so they do not count here.
+  constexpr double kColourMargin = 0.25;
+  const ColorRule& mine = *markers_[i].color;
+  const double own = HueDistance(blob.mean_hue, mine.hue);
+  for (std::size_t k = 0; k < markers_.size(); ++k) {
+    if (k == i || HueDistance(markers_[k].color->hue, mine.hue) <= mine.hue_tol) continue;
+    const double other = HueDistance(blob.mean_hue, markers_[k].color->hue);
+    if (other - own < kColourMargin * (other + own)) return true;
+  }
+  return false;
 }
 
 bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob) const {

@@ -89,6 +89,8 @@ class ColorMarkerTracker {
   void PelvisPartners();
   // The blob's mean hue lies nearer another marker's colour than marker i's.
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob) const;
+  // Its mean hue is not clearly nearer marker i's colour than another marker's.
+  bool BetweenColours(std::size_t i, const ColorBlob& blob) const;
   void Unplace(std::size_t k, std::vector<TrackedMarker>* out);
   void ResolveLinkConflicts(std::vector<TrackedMarker>* out);
   void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
