@@ -118,8 +118,8 @@ TEST(StrideAnalysisTest, FewerThanTwoStridesWarns) {
 // At 30 fps, a touchdown whose approach was not seen is timed by the speed threshold alone,
 // which can be a frame (33 ms, 7.6 % of the 0.44 s stride) off: the stride it ends is named in
 // a warning. With every frame seen, none is. 0.9 s: two touchdowns per foot, too few for the
-// shared event shape (event_shape_fit.h), so the √h rule times them from the first two frames
-// clear of the floor.
+// shared event shape (event_shape_fit.h), so the √h rule times them from the frames next to
+// the floor (contact_detection.cc).
 TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   WalkSpec w;
   w.fps = 30;
@@ -134,10 +134,11 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   const GaitAnalysis seen = AnalyseGait(input, GaitOptions{});
   ASSERT_EQ(seen.strides.size(), 2u);
   EXPECT_TRUE(timing(seen).empty()) << timing(seen)[0];
-  // Leg 0 lands at 0.5037 s (frame 15.1): frames 14 and 13 are the √h rule's; frame 13
-  // (0.433 s) unseen. Frames 15 and 16 around the event stay seen: the stride is kept.
+  // Leg 0 lands at 0.5037 s (frame 15.1): frames 15 (0.08 mm up) and 14 are the √h rule's;
+  // frame 14 (0.467 s) unseen. Frames 15 and 16 around the event stay seen: the stride is
+  // kept.
   input.legs[0].observed.assign(input.time_s.size(), true);
-  input.legs[0].observed[13] = false;
+  input.legs[0].observed[14] = false;
   const GaitAnalysis a = AnalyseGait(input, GaitOptions{});
   ASSERT_EQ(a.strides.size(), 2u);
   const std::vector<std::string> named = timing(a);

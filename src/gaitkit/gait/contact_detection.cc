@@ -17,8 +17,8 @@ namespace {
 // and half-sine rule tried for issue 12 moved the real ostrich's events by 90-130 ms against
 // its force plates, so this rule stays until one passes both.) A foot whose
 // velocity is continuous leaves the floor with h ≈ ½·a·τ², so √h grows linearly with the time
-// τ since the event: the line through √h at the first two frames clear of the stance level,
-// extended back to zero, gives the event. The stance level is the median height over the
+// τ since the event: the line through √h at the two frames nearest the event that stand
+// clear of the stance level (below), extended back to zero, gives the event. The stance level is the median height over the
 // stance, its noise the MAD; a result outside the frames around the change keeps the
 // threshold's time.
 double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& foot_m,
@@ -38,19 +38,33 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   if (y.size() < 3) return coarse_t;
   const double level = UpperMedian(y);
   for (double& v : y) v = std::abs(v - level);
-  const double gate = std::max(4 * 1.4826 * UpperMedian(y), options.refine_min_height_m);
+  const double noise = 1.4826 * UpperMedian(y);
+  const double gate = std::max(4 * noise, options.refine_min_height_m);
   const int step = touchdown ? -1 : 1;
   // Walk from mid-stance out to the first frame clear of the level.
   int j1 = (a + b) / 2;
   while (j1 >= 0 && j1 < n && foot_m[j1].y() - level <= gate) j1 += step;
   const int j2 = j1 + step, j0 = j1 - step;
-  if (j2 < 0 || j2 >= n || j0 < 0 || j0 >= n) return coarse_t;
-  // Both frames of the extrapolation, and the one it starts from, must have been seen.
-  if (!seen(j0) || !seen(j1) || !seen(j2)) return coarse_t;
-  const double h1 = foot_m[j1].y() - level, h2 = foot_m[j2].y() - level;
+  if (j0 < 0 || j0 >= n || !seen(j0) || j1 < 0 || j1 >= n || !seen(j1)) return coarse_t;
+  // The line starts at the frame nearest the event that shows it: j0, the last frame under
+  // the gate, when the foot there still stood clearly above the stance level (3 noise SDs),
+  // else j1. At 30 fps the frame after j1 lies half a swing out, where √h bends toward the
+  // apex, and a line through j1 and j2 put a sin² touchdown 38 ms late (a 14 mm swing: j0
+  // 0.08 mm up, j1 6.6 mm, j2 13.7 mm); through j0 and j1, 0.4 ms. Worst event errors of this
+  // rule alone (swing_profile_test.cc): sin² at 30 fps 37.9 -> 20.2 ms, at 60 fps 3.5 -> 1.4
+  // ms; sin^1.5 at 120 fps 5.2 -> 3.7 ms; linear descent at 60 fps 24.0 -> 20.4 ms. A j0 at
+  // the level says only that the event lies between j0 and j1.
+  int ja = j1, jz = j2;
+  const double h0 = foot_m[j0].y() - level;
+  if (h0 > 3 * noise && h0 > 0) {
+    ja = j0, jz = j1;
+  } else if (j2 < 0 || j2 >= n || !seen(j2)) {
+    return coarse_t;
+  }
+  const double h1 = foot_m[ja].y() - level, h2 = foot_m[jz].y() - level;
   if (!(h2 > h1)) return coarse_t;
   const double r1 = std::sqrt(h1), r2 = std::sqrt(h2);
-  const double t = time_s[j1] - r1 * (time_s[j2] - time_s[j1]) / (r2 - r1);
+  const double t = time_s[ja] - r1 * (time_s[jz] - time_s[ja]) / (r2 - r1);
   // The event lies between the first frame clear of the level and the frame beyond the last
   // one on it (that one may be in the air, below the gate), give or take the extrapolation's
   // bias on a concave √h (half a frame).
