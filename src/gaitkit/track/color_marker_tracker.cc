@@ -172,6 +172,26 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       neighbour_roi = cv::Rect(static_cast<int>(centre->x()) - w, static_cast<int>(centre->y()) - w,
                                2 * w, 2 * w);
     }
+    // A hip with no link neighbour to go by has its pelvis partner: a candidate further from
+    // the other hip than the pelvis check below allows is refused anyway, so the search need
+    // not reach beyond that disc. The dove's far hip, hidden behind the body all trial, was
+    // otherwise searched for in the whole frame every second frame: ~0.3 CPU-s of 600 frames
+    // at 720p (bench/speed.sh).
+    if (const int j = pelvis_partner_[i]; !neighbour_roi && j >= 0) {
+      const std::size_t pj = static_cast<std::size_t>(j);
+      std::optional<Eigen::Vector2d> centre;
+      double slack = 0;
+      if (pj < i && out[pj].visible) {
+        centre = out[pj].pixel;
+      } else if (pj > i && states_[pj].last && states_[pj].missed == 0) {
+        centre = *states_[pj].last, slack = max_step_px;
+      }
+      if (centre) {
+        const int w = static_cast<int>(pelvis_max_px_[i] + slack + options_.window_px);
+        neighbour_roi = cv::Rect(static_cast<int>(centre->x()) - w,
+                                 static_cast<int>(centre->y()) - w, 2 * w, 2 * w);
+      }
+    }
     const ColorBlob* best = nullptr;
     bool ambiguous = false;
     std::vector<ColorBlob> blobs;
