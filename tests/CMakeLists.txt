@@ -59,6 +59,7 @@ gaitkit_add_test(detect_test
   DEPS gaitkit::detect gaitkit::pipeline)
 gaitkit_add_test(track_test
   SOURCES track/color_tracking_test.cc
+          track/color_marker_tracker_test.cc
           track/colour_gate_test.cc
   DEPS gaitkit::pipeline nlohmann_json::nlohmann_json)
 target_compile_definitions(track_test PRIVATE GAITKIT_BINARY="$<TARGET_FILE:gaitkit>")

@@ -213,6 +213,9 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     ColorBlob blob;
     blob.centre_px = Eigen::Vector2d(roi.x + sx / sw, roi.y + sy / sw);
     blob.area_px = area;
+    blob.at_image_edge = roi.x + box.x == 0 || roi.y + box.y == 0 ||
+                         roi.x + box.x + box.width == hsv.cols ||
+                         roi.y + box.y + box.height == hsv.rows;
     blob.circularity = circularity;
     const Eigen::Vector2d centre_in_box(sx / sw - grown.x, sy / sw - grown.y);
     std::tie(blob.minor_sd_px, blob.major_sd_px) = AxisSds(weight, centre_in_box);

@@ -48,6 +48,10 @@ struct ColorBlob {
   // strength: ConfidenceWithin2Px. Calibrated on rendered scenes (tests/stress, seeds other
   // than the suite's): of points reported with confidence >= 0.5, >= 99 % are within 2 px.
   double confidence = 0;
+  // Its pixels reach the image's border: part of it may lie beyond, cut off whatever its shape
+  // says (a smear along the motion keeps its width and its symmetry when the border cuts its
+  // end: stress_02, a foot entering at 125 px a frame, 4.2 px off with confidence 1).
+  bool at_image_edge = false;
 };
 
 // Distance between two OpenCV hues on their 0-180 circle.

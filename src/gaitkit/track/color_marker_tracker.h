@@ -33,6 +33,9 @@ struct TrackedMarker {
   bool visible = false;
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
   double confidence = 0;  // P(within 2 px of the true centre); see ColorBlob::confidence
+  // >= 0 when this detection, itself confident, follows a first detection (held below 0.5
+  // while nothing confirmed it) in the previous frame: that frame's confidence in hindsight.
+  double previous_confidence = -1;
 };
 
 struct ColorTrackerOptions {
@@ -70,6 +73,7 @@ class ColorMarkerTracker {
     std::optional<Eigen::Vector2d> last, before_last;  // previous two positions
     int missed = 0;
     int found_streak = 0;  // frames found in a row, this one included
+    double first_confidence = 0;  // the streak's first detection's own confidence
   };
 
   std::vector<MarkerSpec> markers_;

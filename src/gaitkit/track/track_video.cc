@@ -235,6 +235,11 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
       const std::vector<TrackedMarker> tracked = colour_tracker->Track(frame);
       for (std::size_t k = 0; k < tracked.size(); ++k) {
         if (!tracked[k].visible) continue;
+        if (tracked[k].previous_confidence >= 0 && f > 0) {
+          // The previous frame's first detection of this marker, now confirmed.
+          MarkerRow& previous = rows[rows.size() - markers.size() + colour_index[k]];
+          if (previous.visible) previous.confidence = tracked[k].previous_confidence;
+        }
         MarkerRow& r = frame_rows[colour_index[k]];
         try {
           const Eigen::Vector2d p = plane.PixelToPlane(tracked[k].pixel, offset[colour_index[k]]);

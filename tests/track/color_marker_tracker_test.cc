@@ -1,0 +1,101 @@
+// The colour tracker's confidence rules (color_marker_tracker.h) on drawn frames: exact colours
+// on a grey floor, no codec, so each rule is seen alone. Dots are 10 px across (5 mm at
+// 2000 px/m), at 60 fps.
+
+#include "gaitkit/track/color_marker_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+namespace gaitkit {
+namespace {
+
+constexpr double kPxPerM = 2000;
+
+MarkerSpec Dot(const std::string& name, const std::string& leg, double hue, double hue_tol = 8) {
+  MarkerSpec m;
+  m.name = name, m.leg = leg, m.joint = name;
+  m.size_m = 0.005;
+  m.color = ColorRule{hue, hue_tol, 120, 120};
+  return m;
+}
+
+ColorMarkerTracker Tracker(const std::vector<MarkerSpec>& markers) {
+  ColorTrackerOptions options;
+  options.px_per_m = kPxPerM;
+  options.fps = 60;
+  const std::vector<std::vector<double>> no_links(markers.size(),
+                                                  std::vector<double>(markers.size(), 0.0));
+  return ColorMarkerTracker(markers, no_links, options);
+}
+
+// A 320x240 grey frame with a 10 px dot of OpenCV hue `hue` (saturation and value 220) at
+// each of `centres`.
+cv::Mat Frame(const std::vector<std::pair<cv::Point2d, double>>& dots) {
+  cv::Mat hsv(240, 320, CV_8UC3, cv::Scalar(0, 0, 110));
+  for (const auto& [centre, hue] : dots) {
+    // Drawn at 16x sub-pixel precision, so the centre is where it is asked to be.
+    cv::circle(hsv, cv::Point(static_cast<int>(centre.x * 16), static_cast<int>(centre.y * 16)),
+               5 * 16, cv::Scalar(hue, 220, 220), cv::FILLED, cv::LINE_8, 4);
+  }
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  return bgr;
+}
+
+// A first detection is held below 0.5; the next frame, finding the dot where its motion
+// allows and confidently, hands back the first one's own confidence (previous_confidence),
+// once. A dot seen in one frame only gets nothing back.
+TEST(ColorMarkerTrackerTest, FirstDetectionIsConfirmedInHindsight) {
+  ColorMarkerTracker tracker = Tracker({Dot("knee", "left", 60), Dot("foot", "left", 120)});
+  std::vector<TrackedMarker> out = tracker.Track(Frame({{{100, 100}, 60}, {{200, 150}, 120}}));
+  for (const TrackedMarker& m : out) {
+    ASSERT_TRUE(m.visible);
+    EXPECT_LT(m.confidence, 0.5);
+    EXPECT_LT(m.previous_confidence, 0);
+  }
+  // The foot is gone in the second frame; the knee moved 3 px.
+  out = tracker.Track(Frame({{{103, 100}, 60}}));
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_GE(out[0].confidence, 0.9);
+  EXPECT_GE(out[0].previous_confidence, 0.9);
+  EXPECT_FALSE(out[1].visible);
+  EXPECT_LT(out[1].previous_confidence, 0);
+  out = tracker.Track(Frame({{{106, 100}, 60}}));
+  EXPECT_GE(out[0].confidence, 0.9);
+  EXPECT_LT(out[0].previous_confidence, 0);  // only the streak's second frame confirms
+}
+
+// A dot cut by the image's border is reported, but never confidently: its centroid lies inward
+// of its centre by up to a radius, whatever its shape says.
+TEST(ColorMarkerTrackerTest, DotAtTheImageBorderIsNotConfident) {
+  ColorMarkerTracker tracker = Tracker({Dot("foot", "left", 120)});
+  for (int f = 0; f < 4; ++f) {
+    const std::vector<TrackedMarker> out = tracker.Track(Frame({{{2.0 + f, 120}, 120}}));
+    ASSERT_TRUE(out[0].visible) << "frame " << f;
+    EXPECT_LT(out[0].confidence, 0.5) << "frame " << f;
+    EXPECT_LT(out[0].previous_confidence, 0.5) << "frame " << f;
+  }
+  // The same dot whole, 20 px in: confident from its second frame.
+  ColorMarkerTracker inside = Tracker({Dot("foot", "left", 120)});
+  inside.Track(Frame({{{20, 120}, 120}}));
+  EXPECT_GE(inside.Track(Frame({{{21, 120}, 120}}))[0].confidence, 0.9);
+}
+
+// A blob whose hue lies more than 3/8 of the way from its marker's colour to another marker's
+// may be that other marker's rim or a blend: never confident. Hues 60 and 75 (15 apart,
+// gates ± 8): a dot of hue 66 (6 from its own, 9 from the other) is capped, one of hue 62 is
+// not.
+TEST(ColorMarkerTrackerTest, BlobBetweenTwoColoursIsNotConfident) {
+  for (const auto& [hue, confident] : {std::pair{66.0, false}, std::pair{62.0, true}}) {
+    ColorMarkerTracker tracker = Tracker({Dot("ankle", "left", 60), Dot("knee", "right", 75)});
+    tracker.Track(Frame({{{100, 100}, hue}}));
+    const std::vector<TrackedMarker> out = tracker.Track(Frame({{{102, 100}, hue}}));
+    ASSERT_TRUE(out[0].visible) << "hue " << hue;
+    EXPECT_EQ(out[0].confidence >= 0.5, confident) << "hue " << hue << ": " << out[0].confidence;
+  }
+}
+
+}  // namespace
+}  // namespace gaitkit
