@@ -75,16 +75,17 @@ struct Shortfall {
   double bound;
 };
 constexpr Shortfall kShortfalls[] = {
-    {"stress_00", "near_leg_missed_share", 0.039},  // 0.026 (h26: size-scaled confidence; 0.201 before)
     {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
     {"stress_00", "duty_factor_error", 0.091},  // 0.0823 (events from observed frames only; 0.06032 with h25's rule alone)
+    // Near-leg markers found: stress_00, 02, 04 and 05 meet the 98 % since first detections are
+    // confirmed in hindsight (100, 98.8, 99.2, 98.1 %), and stress_03's duty factor meets its
+    // 0.02 (0.015), so their entries are gone.
     // "bridged" = pose not determined (fit/pose_determination.h): stress_00 now 0, so its
     // entry is gone. Its knee_ankle_rms_deg entry (9.52: an unconfirmed hip_R 72 mm off bent the
     // knee 59°) is gone too: doubtful points are vetted before the fit (h26), 0.49 now.
-    {"stress_01", "near_leg_missed_share", 0.078},  // 0.0514 (h26; 0.324 before)
+    {"stress_01", "near_leg_missed_share", 0.048},  // 0.032 (first detections confirmed in hindsight; 0.0514 before)
     {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
     {"stress_01", "bridged_visible_share", 0.11},  // 0.0714 (h26; 0.1071 h22)
-    {"stress_02", "near_leg_missed_share", 0.07},  // 0.0465 (h26; 0.06977 before)
     // One far-leg ankle moving 94 px a frame at 30 fps, whole in shape (unelongated, colour
     // mass 0.76 of a dot) but 4.5 px off: given 0 before only because the fixed asymmetry
     // allowance failed every small dot, 0.77 now (h26). Error grows with speed beyond 25 px a
@@ -108,14 +109,11 @@ constexpr Shortfall kShortfalls[] = {
     // (prior-bridged) frame before the foot came into view (55 ms late; contact_detection.cc
     // does not yet know which frames were observed).
     {"stress_02", "silent_bad_strides", 2},  // 1 (h25)
-    {"stress_03", "duty_factor_error", 0.03},  // met: 0.01513 (h25 event rule; 0.03395 before)
-    {"stress_04", "near_leg_missed_share", 0.034},  // 0.0222 (h26; 0.166 before)
-    {"stress_05", "near_leg_missed_share", 0.035},  // 0.0232 (h26; 0.1086 before)
-    {"stress_07", "near_leg_missed_share", 0.063},  // 0.0418 (h26: no opening on < 6 px dots; 0.086 before)
+    {"stress_07", "near_leg_missed_share", 0.05},  // 0.033 (hindsight; 0.0418 with no opening on < 6 px dots, 0.086 before)
     {"stress_07", "bridged_visible_share", 0.15},  // 0.0954 (h26; 0.1867 h22)
-    {"stress_08", "near_leg_missed_share", 0.14},  // 0.0908 (h26; 0.108 before)
+    {"stress_08", "near_leg_missed_share", 0.12},  // 0.080 (hindsight; 0.0908 before)
     {"stress_08", "bridged_visible_share", 0.19},  // 0.1206 (h26; 0.1631 h22)
-    {"stress_09", "confident_wrong_points", 4},  // 2 today (was 3; 4 counting the knee out of view, 3.2 px)
+    {"stress_09", "confident_wrong_points", 3},  // 1 today (3 before; 4 counting a knee out of view)
     {"stress_09", "near_leg_missed_share", 0.15},  // 0.0966 (h26; 0.256 before)
     {"stress_09", "stride_frequency_error", 0.027},  // 0.01796 (1 stride: floor from seen frames; before, no stride)
     {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
@@ -123,7 +121,7 @@ constexpr Shortfall kShortfalls[] = {
     // the one-pelvis gate on the far hip (h26).
     // stress_11's velocity_error entry (0.025) is gone: 0.0004 with stride velocity from hips the
     // markers placed (a hip bridged at a touchdown gave 0.0162).
-    {"stress_10", "near_leg_missed_share", 0.09},  // 0.0596 (h26; 0.08085 before)
+    {"stress_10", "near_leg_missed_share", 0.071},  // 0.047 (hindsight; 0.0596 before)
     {"stress_10", "duty_factor_error", 0.053},  // 0.0351 (h25 event rule; 0.06025 before)
 };
 
