@@ -3,7 +3,13 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install_deps.sh"
-bash "$root/scripts/build.sh" -DGAITKIT_BUILD_TESTS=OFF -DGAITKIT_BUILD_BENCH=OFF
+# A fresh build skips the tests and benches; a build folder already configured keeps its
+# options (turning its tests off left the test binaries stale for the next ctest).
+if [ -f "${GAITKIT_BUILD_DIR:-$root/build}/CMakeCache.txt" ]; then
+  bash "$root/scripts/build.sh"
+else
+  bash "$root/scripts/build.sh" -DGAITKIT_BUILD_TESTS=OFF -DGAITKIT_BUILD_BENCH=OFF
+fi
 # The main job: the whole pipeline on a bundled sample video with its own calibration (track,
 # fit, gait, energy); it prints the trial's Table 1 row and writes every output into out/.
 sample="$root/sample_videos/dove_slow"

@@ -97,5 +97,39 @@ TEST(ColorMarkerTrackerTest, BlobBetweenTwoColoursIsNotConfident) {
   }
 }
 
+// Gates learned from a video can drift together (seed-3 scene 8: a red hip at 175, a magenta
+// foot at 170, nominally 0 and 165). A blob inside the gate of a marker placed nowhere this
+// frame may be that marker's: not confident. With both markers in view, each accounts for
+// itself and both stay confident.
+TEST(ColorMarkerTrackerTest, BlobAnUnplacedMarkerCouldClaimIsNotConfident) {
+  const auto make = [] {
+    MarkerSpec hip = Dot("hip", "left", 175, 7), foot = Dot("foot", "right", 170, 6);
+    return ColorMarkerTracker({hip, foot},
+                              std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
+                              [] {
+                                ColorTrackerOptions o;
+                                o.px_per_m = kPxPerM;
+                                o.fps = 60;
+                                return o;
+                              }(),
+                              {0.0, 165.0});
+  };
+  // Hue 169: clearly the foot's by distance (1 against 6, so not between the two colours),
+  // but inside the hip's gate (175 ± 7), and the hip is placed nowhere.
+  ColorMarkerTracker alone = make();
+  alone.Track(Frame({{{100, 100}, 169}}));
+  std::vector<TrackedMarker> out = alone.Track(Frame({{{102, 100}, 169}}));
+  EXPECT_FALSE(out[0].visible);
+  ASSERT_TRUE(out[1].visible);
+  EXPECT_LT(out[1].confidence, 0.5);
+  ColorMarkerTracker both = make();
+  both.Track(Frame({{{100, 60}, 176}, {{200, 180}, 169}}));
+  out = both.Track(Frame({{{102, 60}, 176}, {{202, 180}, 169}}));
+  for (const TrackedMarker& m : out) {
+    ASSERT_TRUE(m.visible);
+    EXPECT_GE(m.confidence, 0.9);
+  }
+}
+
 }  // namespace
 }  // namespace gaitkit

@@ -21,13 +21,19 @@ constexpr double kNoOpeningBelowPx = 6;
 
 ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
                                        std::vector<std::vector<double>> link_lengths_m,
-                                       const ColorTrackerOptions& options)
+                                       const ColorTrackerOptions& options,
+                                       std::vector<double> nominal_hue)
     : markers_(std::move(markers)),
+      nominal_hue_(std::move(nominal_hue)),
       options_(options),
       states_(markers_.size()),
       ambiguous_frames_(markers_.size(), 0),
       shared_blob_frames_(markers_.size(), 0) {
   options_.Check();
+  if (nominal_hue_.empty()) {
+    for (const MarkerSpec& m : markers_) nominal_hue_.push_back(m.color ? m.color->hue : 0.0);
+  }
+  Check(nominal_hue_.size() == markers_.size(), "tracker: one nominal hue per marker is needed");
   link_px_ = std::move(link_lengths_m);
   for (auto& row : link_px_) {
     for (double& d : row) d *= options_.px_per_m;
@@ -132,6 +138,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   };
   std::vector<TrackedMarker> out(markers_.size());
   std::vector<bool> predicted(markers_.size(), false);  // placed near its own prediction
+  std::vector<double> placed_hue(markers_.size(), 0.0);  // the mean hue of its blob
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     State& st = states_[i];
     // Constant-velocity prediction; its uncertainty grows with the speed (a swinging foot
@@ -277,6 +284,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
           st.found_streak < 2 ? std::min(own, kUnconfirmedConfidence) : own;
       if (st.found_streak == 1) st.first_confidence = own;
       out[i] = {true, best->centre_px, confidence};
+      placed_hue[i] = best->mean_hue;
       predicted[i] = prediction.has_value();
       st.before_last = st.missed == 0 ? st.last : std::nullopt;
       st.last = best->centre_px;
@@ -287,6 +295,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   }
   ResolveSharedBlobs(&out, predicted);
   ResolveLinkConflicts(&out);
+  ClaimableByMissing(placed_hue, &out);
   // A first detection followed by a confident second one (the motion then agrees) gets its
   // own confidence back in hindsight: TrackVideo rewrites the previous frame's row.
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -302,17 +311,44 @@ bool ColorMarkerTracker::BetweenColours(std::size_t i, const ColorBlob& blob) co
   // stress suite's hue sets) a blob within 5.6 of its own hue passes. The margin was the
   // smallest that caught the seed-7 scene-10 ankle (40 % of the way): on the 18 stress
   // scenes at hand (seeds 12 and 7) confident points beyond 3 px went 11 -> 6, wholly visible
-  // markers given >= 0.5 94.34 -> 94.02 %. Markers of (nearly) one colour are told apart by
-  // position only, so they do not count here.
+  // markers given >= 0.5 94.34 -> 94.02 %. Markers the subject file gives (nearly) one colour
+  // are told apart by position only, so they do not count here.
   constexpr double kColourMargin = 0.25;
   const ColorRule& mine = *markers_[i].color;
   const double own = HueDistance(blob.mean_hue, mine.hue);
   for (std::size_t k = 0; k < markers_.size(); ++k) {
-    if (k == i || HueDistance(markers_[k].color->hue, mine.hue) <= mine.hue_tol) continue;
+    if (k == i || HueDistance(nominal_hue_[k], nominal_hue_[i]) <= mine.hue_tol) continue;
     const double other = HueDistance(blob.mean_hue, markers_[k].color->hue);
     if (other - own < kColourMargin * (other + own)) return true;
   }
   return false;
+}
+
+// Colours assigned jointly, once every marker is placed: a blob whose hue lies inside the gate
+// of another marker that was placed nowhere this frame may be that marker's, whichever gate
+// found it, and is not confident. Gates learned from a video can drift together: seed-3 scene
+// 8 (CRF 29, 5.8 px dots) learned a red hip at hue 175 and a magenta foot at 170, and the hip,
+// unplaced, was taken for the foot (out of view) and reported 155 px off with confidence 1. A
+// marker placed elsewhere accounts for itself, so two near colours both in view stay
+// confident. Markers the subject file gives (nearly) one colour are exempt, as in
+// BetweenColours.
+void ColorMarkerTracker::ClaimableByMissing(const std::vector<double>& placed_hue,
+                                            std::vector<TrackedMarker>* out) {
+  for (std::size_t i = 0; i < out->size(); ++i) {
+    TrackedMarker& m = (*out)[i];
+    if (!m.visible || m.confidence < 0.5) continue;
+    for (std::size_t k = 0; k < out->size(); ++k) {
+      if (k == i || (*out)[k].visible ||
+          HueDistance(nominal_hue_[k], nominal_hue_[i]) <= markers_[i].color->hue_tol)
+        continue;
+      const ColorRule& theirs = *markers_[k].color;
+      if (HueDistance(placed_hue[i], theirs.hue) > theirs.hue_tol) continue;
+      m.confidence = kUnconfirmedConfidence;
+      State& st = states_[i];
+      if (st.found_streak == 1) st.first_confidence = std::min(st.first_confidence, m.confidence);
+      break;
+    }
+  }
 }
 
 bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob) const {

@@ -55,9 +55,12 @@ class ColorMarkerTracker {
  public:
   // `link_lengths_m[i][j]`: the expected distance between markers i and j in the walking
   // plane, or 0 when they are not neighbours on one rigid segment.
+  // `nominal_hue`: the subject file's hue per marker, before any gate was learned from the
+  // video (empty: the markers' own); markers meant to be one colour are told apart by position
+  // only, however their learned gates drifted.
   ColorMarkerTracker(std::vector<MarkerSpec> markers,
                      std::vector<std::vector<double>> link_lengths_m,
-                     const ColorTrackerOptions& options);
+                     const ColorTrackerOptions& options, std::vector<double> nominal_hue = {});
 
   // One frame, in time order. `bgr` is the decoded frame.
   std::vector<TrackedMarker> Track(const cv::Mat& bgr);
@@ -77,6 +80,7 @@ class ColorMarkerTracker {
   };
 
   std::vector<MarkerSpec> markers_;
+  std::vector<double> nominal_hue_;
   std::vector<std::vector<double>> link_px_;
   ColorTrackerOptions options_;
   ColorBlobOptions blob_options_;
@@ -96,6 +100,7 @@ class ColorMarkerTracker {
   // Its mean hue is not clearly nearer marker i's colour than another marker's.
   bool BetweenColours(std::size_t i, const ColorBlob& blob) const;
   void Unplace(std::size_t k, std::vector<TrackedMarker>* out);
+  void ClaimableByMissing(const std::vector<double>& placed_hue, std::vector<TrackedMarker>* out);
   void ResolveLinkConflicts(std::vector<TrackedMarker>* out);
   void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
   bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,

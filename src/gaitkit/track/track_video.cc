@@ -198,7 +198,9 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     ColorTrackerOptions options;
     options.px_per_m = PlaneScale(plane);
     options.fps = report->fps;
-    colour_tracker.emplace(colour_markers, links, options);
+    std::vector<double> nominal_hue;
+    for (int i : colour_index) nominal_hue.push_back(markers[i].color->hue);
+    colour_tracker.emplace(colour_markers, links, options, nominal_hue);
   }
   std::unique_ptr<TagMarkerTracker> tag_tracker;
   if (!tag_markers.empty()) {
