@@ -164,8 +164,9 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     // also allows for one maximal step).
     std::optional<cv::Rect> neighbour_roi;
     const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
-    for (std::size_t j = 0; j < markers_.size() && !neighbour_roi; ++j) {
-      if (link_px_[i][j] <= 0) continue;
+    // The square around marker j (placed this frame, or seen last frame, then one maximal step
+    // wider) that holds every point within `reach_px` of it; none when j is not known.
+    auto around = [&](std::size_t j, double reach_px) -> std::optional<cv::Rect> {
       std::optional<Eigen::Vector2d> centre;
       double slack = 0;
       if (j < i && out[j].visible) {
@@ -173,32 +174,21 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       } else if (j > i && states_[j].last && states_[j].missed == 0) {
         centre = *states_[j].last, slack = max_step_px;
       }
-      if (!centre) continue;
-      const int w = static_cast<int>(link_px_[i][j] * (1 + options_.link_tolerance) + slack +
-                                     options_.window_px);
-      neighbour_roi = cv::Rect(static_cast<int>(centre->x()) - w, static_cast<int>(centre->y()) - w,
-                               2 * w, 2 * w);
+      if (!centre) return std::nullopt;
+      const int w = static_cast<int>(reach_px + slack + options_.window_px);
+      return cv::Rect(static_cast<int>(centre->x()) - w, static_cast<int>(centre->y()) - w,
+                      2 * w, 2 * w);
+    };
+    for (std::size_t j = 0; j < markers_.size() && !neighbour_roi; ++j) {
+      if (link_px_[i][j] > 0) neighbour_roi = around(j, link_px_[i][j] * (1 + options_.link_tolerance));
     }
     // A hip with no link neighbour to go by has its pelvis partner: a candidate further from
     // the other hip than the pelvis check below allows is refused anyway, so the search need
     // not reach beyond that disc. The dove's far hip, hidden behind the body all trial, was
     // otherwise searched for in the whole frame every second frame: ~0.3 CPU-s of 600 frames
     // at 720p (bench/speed.sh).
-    if (const int j = pelvis_partner_[i]; !neighbour_roi && j >= 0) {
-      const std::size_t pj = static_cast<std::size_t>(j);
-      std::optional<Eigen::Vector2d> centre;
-      double slack = 0;
-      if (pj < i && out[pj].visible) {
-        centre = out[pj].pixel;
-      } else if (pj > i && states_[pj].last && states_[pj].missed == 0) {
-        centre = *states_[pj].last, slack = max_step_px;
-      }
-      if (centre) {
-        const int w = static_cast<int>(pelvis_max_px_[i] + slack + options_.window_px);
-        neighbour_roi = cv::Rect(static_cast<int>(centre->x()) - w,
-                                 static_cast<int>(centre->y()) - w, 2 * w, 2 * w);
-      }
-    }
+    if (const int j = pelvis_partner_[i]; !neighbour_roi && j >= 0)
+      neighbour_roi = around(static_cast<std::size_t>(j), pelvis_max_px_[i]);
     const ColorBlob* best = nullptr;
     bool ambiguous = false;
     std::vector<ColorBlob> blobs;
