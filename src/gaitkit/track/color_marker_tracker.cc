@@ -326,14 +326,14 @@ void ColorMarkerTracker::ClaimableByMissing(const std::vector<double>& placed_hu
                                             std::vector<TrackedMarker>* out) {
   for (std::size_t i = 0; i < out->size(); ++i) {
     TrackedMarker& m = (*out)[i];
-    if (!m.visible || m.confidence < 0.5) continue;
+    if (!m.visible) continue;
     for (std::size_t k = 0; k < out->size(); ++k) {
       if (k == i || (*out)[k].visible ||
           HueDistance(nominal_hue_[k], nominal_hue_[i]) <= markers_[i].color->hue_tol)
         continue;
       const ColorRule& theirs = *markers_[k].color;
       if (HueDistance(placed_hue[i], theirs.hue) > theirs.hue_tol) continue;
-      m.confidence = kUnconfirmedConfidence;
+      m.confidence = std::min(m.confidence, kUnconfirmedConfidence);
       State& st = states_[i];
       if (st.found_streak == 1) st.first_confidence = std::min(st.first_confidence, m.confidence);
       break;
