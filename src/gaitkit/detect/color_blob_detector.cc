@@ -26,6 +26,7 @@ constexpr double kMinorRatioWhole = 0.85, kMinorRatioNone = 0.6;
 constexpr double kMassRatioWhole = 0.8, kMassRatioNone = 0.45;
 constexpr double kAsymmetryWholeBase = 0.05, kAsymmetryWholePx = 1.4, kAsymmetryGap = 0.08;
 constexpr double kUnknownDiameterPx = 6;  // a dot of radius 3 px when the size is not known
+constexpr double kAtBorderConfidence = 0.49;  // just under 0.5: reported, never confident
 
 // Full credit at or beyond `whole`, none at `none`, linear between (either order).
 double Credit(double value, double none, double whole) {
@@ -213,9 +214,6 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     ColorBlob blob;
     blob.centre_px = Eigen::Vector2d(roi.x + sx / sw, roi.y + sy / sw);
     blob.area_px = area;
-    blob.at_image_edge = roi.x + box.x == 0 || roi.y + box.y == 0 ||
-                         roi.x + box.x + box.width == hsv.cols ||
-                         roi.y + box.y + box.height == hsv.rows;
     blob.circularity = circularity;
     const Eigen::Vector2d centre_in_box(sx / sw - grown.x, sy / sw - grown.y);
     std::tie(blob.minor_sd_px, blob.major_sd_px) = AxisSds(weight, centre_in_box);
@@ -243,6 +241,16 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     }
     blob.completeness = completeness;
     blob.confidence = ConfidenceWithin2Px(completeness, options.expected_area_px, s_hi);
+    // A blob reaching the image's border may have any part of it beyond, whatever its shape
+    // says: a smear along the motion keeps its width and its symmetry when the border cuts its
+    // end (seed-12 stress_02: a foot entering at 125 px a frame, 4.2 px off with confidence 1),
+    // and even a small dot, blurred, is not within 2 px then (seed-3 stress_10: a 4.8 px knee
+    // 3.6 px off; completeness 0 alone still gives such a dot 0.67). Reported, never confident.
+    if (roi.x + box.x == 0 || roi.y + box.y == 0 || roi.x + box.x + box.width == hsv.cols ||
+        roi.y + box.y + box.height == hsv.rows) {
+      blob.completeness = 0;
+      blob.confidence = std::min(blob.confidence, kAtBorderConfidence);
+    }
     blobs.push_back(blob);
   }
   std::sort(blobs.begin(), blobs.end(),

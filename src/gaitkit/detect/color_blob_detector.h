@@ -40,7 +40,8 @@ struct ColorBlob {
   double minor_ratio = 0;  // minor_sd_px ÷ that of a whole disc of the expected area (0: unknown)
   double asymmetry = 0;    // share of the colour not matched by its point reflection
   // 0-1, from minor_ratio and asymmetry: 1 for a whole (or motion-blurred) dot, falling to 0
-  // for one cut to about half by an occluder or the image edge, whose centroid is then off.
+  // for one cut to about half by an occluder, whose centroid is then off; 0 for a blob that
+  // reaches the image's border (whose confidence then stays under 0.5).
   double completeness = 0;
   // Confidence (issue 12: it means something): the probability that the reported centre lies
   // within 2 px of the marker's true centre, from how much of the dot the blob shows
@@ -48,10 +49,6 @@ struct ColorBlob {
   // strength: ConfidenceWithin2Px. Calibrated on rendered scenes (tests/stress, seeds other
   // than the suite's): of points reported with confidence >= 0.5, >= 99 % are within 2 px.
   double confidence = 0;
-  // Its pixels reach the image's border: part of it may lie beyond, cut off whatever its shape
-  // says (a smear along the motion keeps its width and its symmetry when the border cuts its
-  // end: stress_02, a foot entering at 125 px a frame, 4.2 px off with confidence 1).
-  bool at_image_edge = false;
 };
 
 // Distance between two OpenCV hues on their 0-180 circle.

@@ -259,15 +259,14 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       // the whole frame). Below 0.5 until a second frame follows it; when that one is
       // confident, the first gets its own confidence back in hindsight (previous_confidence):
       // over the 18 stress scenes at hand, wholly visible markers given >= 0.5 94.0 -> 95.4 %,
-      // near-leg markers found 95.7 -> 96.5 %, confident points beyond 3 px 6 -> 5 (with the
-      // image-edge rule below; without it a foot entering the view at 125 px a frame became
-      // one more).
+      // near-leg markers found 95.7 -> 96.5 %, confident points beyond 3 px 6 -> 5 (with
+      // blobs at the image border given no completeness, color_blob_detector.cc; without that
+      // a foot entering the view at 125 px a frame became one more).
       // Nor does a blob whose hue lies about as near another marker's colour as its own: it
       // may be that marker, or a blend at its rim (seed-7 scene 10: a magenta foot entering
       // the view, hue 174 between its gate's 168 and a red ankle's 179, was taken for the
       // ankle, out of view, and reported 40-53 px off with confidence 1).
-      // Nor one that reaches the image's border (ColorBlob::at_image_edge).
-      const double own = BetweenColours(i, *best) || best->at_image_edge
+      const double own = BetweenColours(i, *best)
                              ? std::min(best->confidence, kUnconfirmedConfidence)
                              : best->confidence;
       const double confidence =
