@@ -164,19 +164,24 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     // also allows for one maximal step).
     std::optional<cv::Rect> neighbour_roi;
     const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
-    // The square around marker j (placed this frame, or seen last frame, then one maximal step
-    // wider) that holds every point within `reach_px` of it; none when j is not known.
+    // Where marker j is known to be: placed this frame, or else seen in the last one (then
+    // within one maximal step of there, the slack).
+    struct Known {
+      Eigen::Vector2d centre;
+      double slack_px;
+    };
+    auto known = [&](std::size_t j) -> std::optional<Known> {
+      if (j < i && out[j].visible) return Known{out[j].pixel, 0.0};
+      if (j > i && states_[j].last && states_[j].missed == 0)
+        return Known{*states_[j].last, max_step_px};
+      return std::nullopt;
+    };
+    // The square around marker j holding every point within `reach_px` of it.
     auto around = [&](std::size_t j, double reach_px) -> std::optional<cv::Rect> {
-      std::optional<Eigen::Vector2d> centre;
-      double slack = 0;
-      if (j < i && out[j].visible) {
-        centre = out[j].pixel;
-      } else if (j > i && states_[j].last && states_[j].missed == 0) {
-        centre = *states_[j].last, slack = max_step_px;
-      }
-      if (!centre) return std::nullopt;
-      const int w = static_cast<int>(reach_px + slack + options_.window_px);
-      return cv::Rect(static_cast<int>(centre->x()) - w, static_cast<int>(centre->y()) - w,
+      const std::optional<Known> k = known(j);
+      if (!k) return std::nullopt;
+      const int w = static_cast<int>(reach_px + k->slack_px + options_.window_px);
+      return cv::Rect(static_cast<int>(k->centre.x()) - w, static_cast<int>(k->centre.y()) - w,
                       2 * w, 2 * w);
     };
     for (std::size_t j = 0; j < markers_.size() && !neighbour_roi; ++j) {
@@ -230,13 +235,9 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
         // One pelvis: the other leg's hip, placed this frame or else seen in the last one (on
         // top of the link checks above, never instead of them).
         if (const int j = pelvis_partner_[i]; j >= 0) {
-          const std::size_t pj = static_cast<std::size_t>(j);
-          if (pj < i && out[pj].visible) {
-            consistent = consistent && (b.centre_px - out[pj].pixel).norm() <= pelvis_max_px_[i];
-          } else if (pj > i && states_[pj].last && states_[pj].missed == 0) {
-            consistent = consistent && (b.centre_px - *states_[pj].last).norm() <=
-                                           pelvis_max_px_[i] + max_step_px;
-          }
+          if (const std::optional<Known> k = known(static_cast<std::size_t>(j)))
+            consistent = consistent &&
+                         (b.centre_px - k->centre).norm() <= pelvis_max_px_[i] + k->slack_px;
         }
         if (!consistent) continue;
         const double score = prediction ? (b.centre_px - *prediction).norm() : -b.confidence;
@@ -294,6 +295,10 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   return out;
 }
 
+bool ColorMarkerTracker::OneNominalColour(std::size_t i, std::size_t k) const {
+  return HueDistance(nominal_hue_[k], nominal_hue_[i]) <= markers_[i].color->hue_tol;
+}
+
 bool ColorMarkerTracker::BetweenColours(std::size_t i, const ColorBlob& blob) const {
   // Nearer its own colour by less than a quarter of the two distances' sum, i.e. more than
   // 3/8 of the way to the other: against a neighbour 15 hue units away (the closest of the
@@ -306,7 +311,7 @@ bool ColorMarkerTracker::BetweenColours(std::size_t i, const ColorBlob& blob) co
   const ColorRule& mine = *markers_[i].color;
   const double own = HueDistance(blob.mean_hue, mine.hue);
   for (std::size_t k = 0; k < markers_.size(); ++k) {
-    if (k == i || HueDistance(nominal_hue_[k], nominal_hue_[i]) <= mine.hue_tol) continue;
+    if (k == i || OneNominalColour(i, k)) continue;
     const double other = HueDistance(blob.mean_hue, markers_[k].color->hue);
     if (other - own < kColourMargin * (other + own)) return true;
   }
@@ -327,9 +332,7 @@ void ColorMarkerTracker::ClaimableByMissing(const std::vector<double>& placed_hu
     TrackedMarker& m = (*out)[i];
     if (!m.visible) continue;
     for (std::size_t k = 0; k < out->size(); ++k) {
-      if (k == i || (*out)[k].visible ||
-          HueDistance(nominal_hue_[k], nominal_hue_[i]) <= markers_[i].color->hue_tol)
-        continue;
+      if (k == i || (*out)[k].visible || OneNominalColour(i, k)) continue;
       const ColorRule& theirs = *markers_[k].color;
       if (HueDistance(placed_hue[i], theirs.hue) > theirs.hue_tol) continue;
       m.confidence = std::min(m.confidence, kUnconfirmedConfidence);
