@@ -153,8 +153,9 @@ TEST(TreadmillTest, TheHipPaceComesFromPlacedHipsOnly) {
   }
   const TreadmillEstimate e = EstimateTreadmill(lab, TreadmillOptions{});
   EXPECT_TRUE(e.treadmill) << e.decision;
-  // The drift of the placed hips: the belt's 480 less the walking speed (~414 mm/s).
-  EXPECT_NEAR(e.hip_speed_m_s, 0.4136 - 0.48, 0.01);
+  // The drift of the placed hips: the walking speed (413.6 mm/s) less the belt's 480, within
+  // 1 mm/s (the hip's ± 2 mm surge over the 4 s it was placed; measured 0.24 mm/s off).
+  EXPECT_NEAR(e.hip_speed_m_s, 0.4136 - 0.48, 0.001) << e.hip_speed_m_s;
   EXPECT_NEAR(e.belt_speed_m_s, 0.48, 0.005 * 0.48);
 
   // No hip placed at all: the pace is not measured, and the decision says so instead of

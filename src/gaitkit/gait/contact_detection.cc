@@ -18,9 +18,9 @@ namespace {
 // its force plates, so this rule stays until one passes both.) A foot whose
 // velocity is continuous leaves the floor with h ≈ ½·a·τ², so √h grows linearly with the time
 // τ since the event: the line through √h at the two frames nearest the event that stand
-// clear of the stance level (below), extended back to zero, gives the event. The stance level is the median height over the
-// stance, its noise the MAD; a result outside the frames around the change keeps the
-// threshold's time.
+// clear of the stance level (below), extended back to zero, gives the event. The stance
+// level is the median height over the stance, its noise the MAD; a result outside the frames
+// around the change keeps the threshold's time.
 double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& foot_m,
                    const std::vector<bool>& contact, const std::vector<bool>& observed, int k,
                    const ContactOptions& options, double coarse_t) {

@@ -185,7 +185,8 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
                       2 * w, 2 * w);
     };
     for (std::size_t j = 0; j < markers_.size() && !neighbour_roi; ++j) {
-      if (link_px_[i][j] > 0) neighbour_roi = around(j, link_px_[i][j] * (1 + options_.link_tolerance));
+      if (link_px_[i][j] > 0)
+        neighbour_roi = around(j, link_px_[i][j] * (1 + options_.link_tolerance));
     }
     // A hip with no link neighbour to go by has its pelvis partner: a candidate further from
     // the other hip than the pelvis check below allows is refused anyway, so the search need

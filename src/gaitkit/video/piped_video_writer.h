@@ -1,6 +1,7 @@
 #pragma once
 
-// An H.264 file written by an `ffmpeg` process that reads raw BGR frames from a pipe, fed by a
+// An H.264 file written by an `ffmpeg` process that reads raw frames (BGR, or I420 converted
+// here: VideoEncoderOptions::convert_to_i420) from a pipe, fed by a
 // thread of our own through a bounded queue: drawing the next frame, decoding and x264's own
 // threads all overlap. x264's fast presets encode 720p several times faster than the
 // default (`medium`, what OpenCV's writer uses) at a quality that does not matter for a
