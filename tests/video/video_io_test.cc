@@ -99,15 +99,17 @@ TEST(HugePageAllocator, ReusesReleasedBuffersAndNeverHeldOnes) {
     m.create(rows, cols, CV_8UC3);
     return m;
   };
-  cv::Mat a = make(720, 1280);  // 2.7 MB: whole huge pages
+  cv::Mat a = make(720, 1280);  // 2.7 MB: from a slab of huge pages
   ASSERT_TRUE(a.isContinuous());
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.data) % (std::uintptr_t{2} << 20), 0u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.data) % 64, 0u);
   a.setTo(cv::Scalar(1, 2, 3));
   uchar* const first = a.data;
   cv::Mat copy = a;  // a second reference: the buffer is still held
   a.release();
   cv::Mat b = make(720, 1280);
   EXPECT_NE(b.data, first);
+  // Packed: the next buffer of the slab begins where the last one ends (no huge-page rounding).
+  EXPECT_EQ(b.data, first + 720 * 1280 * 3);
   EXPECT_EQ(copy.at<cv::Vec3b>(719, 1279), cv::Vec3b(1, 2, 3));  // untouched by b
   copy.release();  // now released: the next one of that size is this buffer again
   cv::Mat c = make(720, 1280);
@@ -120,26 +122,33 @@ TEST(HugePageAllocator, ReusesReleasedBuffersAndNeverHeldOnes) {
   cv::Mat d = make(720 * 2, 1280);
   EXPECT_NE(d.data, strip_data);
   half.release();
+  // A request somewhat smaller than a released buffer takes it (the frame cache's strips).
+  uchar* const c_data = c.data;
+  c.release();
+  cv::Mat e = make(700, 1280);
+  EXPECT_EQ(e.data, c_data);
+  e.release();
   // Small buffers are plain memory, and work like any Mat.
   cv::Mat small = make(10, 10);
   small.setTo(cv::Scalar(7, 7, 7));
   EXPECT_EQ(cv::sum(small)[0], 700);
-  // Twice the pool's bound released (720p frames take 4 MiB each, rounded to huge pages):
-  // the pool keeps the bound's worth, 64, and hands every one of them out again (the rest are
-  // freed; the system may or may not give their addresses back). Under the sanitizer build a
-  // buffer freed twice, or pooled and freed, is a reported failure here as well.
-  const std::size_t pooled = gaitkit::kPooledBytes / (std::size_t{4} << 20);
+  // More than the pool's bound released: every buffer is handed out again (the resident ones
+  // first; the pages of those beyond the bound were given back, and a reused one reads as
+  // written afresh). Under the sanitizer build a buffer freed twice is a reported failure here.
+  const std::size_t pooled = gaitkit::kPooledBytes / (720 * 1280 * 3);
   std::vector<cv::Mat> many;
-  for (std::size_t k = 0; k < 2 * pooled; ++k) many.push_back(make(720, 1280));
+  for (std::size_t k = 0; k < pooled + 16; ++k) many.push_back(make(720, 1280));
   std::set<const uchar*> released;
   for (const cv::Mat& m : many) released.insert(m.data);
   many.clear();
   std::size_t reused = 0;
-  for (std::size_t k = 0; k < 2 * pooled; ++k) {
+  for (std::size_t k = 0; k < pooled + 16; ++k) {
     many.push_back(make(720, 1280));
+    many.back().setTo(cv::Scalar(4, 5, 6));
     reused += released.count(many.back().data);
   }
-  EXPECT_GE(reused, pooled);
+  for (const cv::Mat& m : many) ASSERT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(4, 5, 6));
+  EXPECT_EQ(reused, pooled + 16);
 }
 
 // A frame's buffer is reused only once every copy of it is gone: frames the consumer keeps

@@ -12,10 +12,15 @@ namespace gaitkit {
 namespace {
 // Frames handed over but not yet shrunk (2.7 MB each at 720p, shared with the decoder's).
 constexpr std::size_t kQueueFrames = 8;
-// Shrunk frames are kept in strips of this many, one buffer each from HugePageAllocator:
-// a 640x360 frame alone (0.7 MB) is below a huge page, and 600 of them in fresh ordinary
-// memory page-faulted 170 000 times (perf, the 10 s 720p bench clip).
-constexpr int kStripFrames = 8;
+// Shrunk frames are kept in strips, one buffer each from HugePageAllocator, of as many as fit
+// in a decoded frame's bytes (four at half size): a 640x360 frame alone (0.7 MB) is below a
+// huge page, and 600 of them in fresh ordinary memory page-faulted 170 000 times (perf, the
+// 10 s 720p bench clip); and a strip that size takes a decoded frame's buffer once released
+// (the colour-learning stretch's, track_video.cc) rather than fresh memory, which on this
+// kind of VM costs ~1.7 ms per MiB at the first touch: 0.6 CPU-s of `run` on that clip.
+int StripFrames(cv::Size decoded, cv::Size shrunk) {
+  return std::max(1, decoded.area() / std::max(1, shrunk.area()));
+}
 }  // namespace
 
 FrameCache::FrameCache(double scale, std::size_t budget_bytes)
@@ -89,10 +94,11 @@ void FrameCache::Keep(const cv::Mat& bgr) {
     frames_.push_back(bgr);  // kept as decoded (scale 1): shared, not copied
     return;
   }
-  if (strip_.empty() || strip_used_ == kStripFrames) {
+  const int strip_frames = StripFrames(bgr.size(), size);
+  if (strip_.empty() || strip_used_ == strip_frames) {
     strip_ = cv::Mat();
     strip_.allocator = HugePageAllocator();
-    strip_.create(size.height * kStripFrames, size.width, bgr.type());
+    strip_.create(size.height * strip_frames, size.width, bgr.type());
     strip_used_ = 0;
   }
   // resize writes into the strip's rows in place (they have the size and type it asks for).

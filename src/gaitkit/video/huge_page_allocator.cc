@@ -2,9 +2,12 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <mutex>
 #include <new>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -12,10 +15,21 @@ namespace gaitkit {
 namespace {
 
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+// Buffers from this size up are carved from slabs; smaller ones are ordinary memory.
+constexpr std::size_t kSlabbedBytes = std::size_t{1} << 20;
+constexpr std::size_t kSlabBytes = std::size_t{64} << 20;  // 32 huge pages
+constexpr std::size_t kAlignBytes = 64;
 
-// cv::StdMatAllocator's contract (dense, continuous data; steps filled in when not given),
-// with buffers of whole huge pages (a 4 KiB tail, 0.7 MiB of a 720p frame, would fault page
-// by page) taken from the pool of released ones when one of that size is there.
+std::size_t RoundUp(std::size_t bytes, std::size_t to) { return (bytes + to - 1) / to * to; }
+
+// cv::StdMatAllocator's contract (dense, continuous data; steps filled in when not given).
+// Large buffers are carved back to back out of slabs of huge pages, each slab 2 MiB-aligned
+// and advised MADV_HUGEPAGE: a buffer of its own rounded up to whole huge pages (as this
+// allocator first did) left a 720p frame's 2.64 MiB in 4 MiB, and every byte of a fresh huge
+// page is zeroed, and on a ballooned VM first touched on the host, when the page is first
+// written (bench/speed.sh, perf: the 135 frames held for colour learning cost 0.84 CPU-s of
+// `track`'s 6.5 in clear_page; packed they touch 356 MiB rather than 540). Released buffers are
+// reused for the next request of that size or somewhat less.
 class HugePageMatAllocator : public cv::MatAllocator {
  public:
   cv::UMatData* allocate(int dims, const int* sizes, int type, void* data0, size_t* step,
@@ -52,54 +66,90 @@ class HugePageMatAllocator : public cv::MatAllocator {
   }
 
  private:
-  static std::size_t Rounded(std::size_t bytes) {
-    return bytes < kHugePageBytes ? bytes
-                                  : (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
-  }
+  struct Slab {
+    unsigned char* data;
+    std::size_t bytes, used;
+  };
 
   void* Take(std::size_t total) const {
-    const std::size_t bytes = Rounded(total);
-    if (bytes >= kHugePageBytes) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (auto it = pool_.begin(); it != pool_.end(); ++it) {
-        if (it->first != bytes) continue;
-        void* data = it->second;
-        pool_bytes_ -= bytes;
-        pool_.erase(it);
-        return data;
-      }
+    const std::size_t bytes = RoundUp(total, kAlignBytes);
+    if (bytes < kSlabbedBytes) {
+      void* data = nullptr;
+      if (posix_memalign(&data, kAlignBytes, bytes) != 0) throw std::bad_alloc();
+      return data;
     }
-    void* data = nullptr;
-    if (posix_memalign(&data, bytes >= kHugePageBytes ? kHugePageBytes : 64, bytes) != 0)
-      throw std::bad_alloc();
-    // Advice only: a refusal (no THP in this kernel) leaves ordinary pages.
-    if (bytes >= kHugePageBytes) madvise(data, bytes, MADV_HUGEPAGE);
+    std::lock_guard<std::mutex> lock(mutex_);
+    // A released buffer: the smallest that holds `bytes` with at most as much again to spare
+    // (the overlay's frame cache fills buffers the size of a decoded frame, frame_cache.cc),
+    // one still resident before one whose pages were given back.
+    auto found = pool_.end();
+    for (auto it = pool_.begin(); it != pool_.end(); ++it) {
+      if (it->bytes < bytes || it->bytes > 2 * bytes) continue;
+      if (found == pool_.end() || std::make_pair(!it->resident, it->bytes) <
+                                      std::make_pair(!found->resident, found->bytes))
+        found = it;
+    }
+    if (found != pool_.end()) {
+      void* data = found->data;
+      if (found->resident) pool_bytes_ -= found->bytes;
+      lent_[data] = found->bytes;
+      pool_.erase(found);
+      return data;
+    }
+    // The newest slab's space left is used before a new slab is begun (an older slab's tail,
+    // smaller than the buffer that began the next one, stays unused: under one buffer each).
+    if (slabs_.empty() || slabs_.back().bytes - slabs_.back().used < bytes) {
+      const std::size_t slab_bytes = std::max(kSlabBytes, RoundUp(bytes, kHugePageBytes));
+      void* data = nullptr;
+      if (posix_memalign(&data, kHugePageBytes, slab_bytes) != 0) throw std::bad_alloc();
+      // Advice only: a refusal (no THP in this kernel) leaves ordinary pages.
+      madvise(data, slab_bytes, MADV_HUGEPAGE);
+      slabs_.push_back({static_cast<unsigned char*>(data), slab_bytes, 0});
+    }
+    Slab& slab = slabs_.back();
+    void* data = slab.data + slab.used;
+    slab.used += bytes;
+    lent_[data] = bytes;
     return data;
   }
 
   void Give(void* data, std::size_t total) const {
-    const std::size_t bytes = Rounded(total);
-    if (bytes >= kHugePageBytes) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (pool_bytes_ + bytes <= kPooledBytes) {
-        pool_.emplace_back(bytes, data);
-        pool_bytes_ += bytes;
-        return;
-      }
+    if (RoundUp(total, kAlignBytes) < kSlabbedBytes) return std::free(data);
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto lent = lent_.find(data);
+    CV_Assert(lent != lent_.end());
+    const std::size_t bytes = lent->second;  // the buffer's own size, maybe more than asked
+    lent_.erase(lent);
+    // Beyond the bound, a released buffer's whole pages go back to the system (its address
+    // stays in the pool, to be faulted in afresh when handed out again).
+    const bool resident = pool_bytes_ + bytes <= kPooledBytes;
+    if (resident) {
+      pool_bytes_ += bytes;
+    } else {
+      const auto begin = reinterpret_cast<std::uintptr_t>(data);
+      const std::uintptr_t first = RoundUp(begin, 4096), last = (begin + bytes) / 4096 * 4096;
+      if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
     }
-    std::free(data);
+    pool_.push_back({bytes, data, resident});
   }
 
   mutable std::mutex mutex_;
-  mutable std::vector<std::pair<std::size_t, void*>> pool_;  // (bytes, buffer), released
-  mutable std::size_t pool_bytes_ = 0;
+  mutable std::vector<Slab> slabs_;  // never given back: buffers are handed out again
+  struct Released {
+    std::size_t bytes;
+    void* data;
+    bool resident;  // false: its pages were given back
+  };
+  mutable std::vector<Released> pool_;
+  mutable std::unordered_map<void*, std::size_t> lent_;  // buffer -> its bytes, in use
+  mutable std::size_t pool_bytes_ = 0;  // of the resident released buffers
 };
 
 }  // namespace
 
 cv::MatAllocator* HugePageAllocator() {
-  // Never destroyed: a Mat released during static destruction still finds it (and its pool
-  // stays reachable, so LeakSanitizer does not count it).
+  // Never destroyed: a Mat released during static destruction still finds it (and its slabs
+  // stay reachable, so LeakSanitizer does not count them).
   static HugePageMatAllocator* allocator = new HugePageMatAllocator();
   return allocator;
 }

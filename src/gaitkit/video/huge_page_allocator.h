@@ -1,25 +1,28 @@
 #pragma once
 
-// An OpenCV allocator for frame-sized buffers: backed by transparent huge pages (2 MiB), and
-// reused once released instead of given back to the system.
+// An OpenCV allocator for frame-sized buffers: carved back to back out of slabs of
+// transparent huge pages (2 MiB), and reused once released instead of given back to the
+// system.
 // Why: every buffer the decoder fills for the first time page-faults once per 4 KiB page, and
-// on this kind of (virtual) machine a fault costs several microseconds. On the 10 s 720p
-// bench clip (perf stat) the 145 frames held while the colour gates are learned
-// (track_video.cc) took 95 000 faults, about 0.5 CPU-s of `track`'s 6.4; in `run`, frames in
-// flight to the overlay's frame cache outran the reader's own recycling and every fresh
-// buffer was faulted and zeroed again. With huge pages a 720p frame is two faults, and a
-// reused buffer none. Where the kernel gives no huge pages (THP set to `never`, or none free)
-// a buffer is ordinary memory: the same result, only the faults remain.
-
+// on this kind of (virtual, ballooned) machine a first touch costs about 1.5 ms per MiB, the
+// host backing the page. On the 10 s 720p bench clip (perf) the 145 frames held while the
+// colour gates are learned (track_video.cc) took 95 000 faults, about 0.5 CPU-s of `track`'s
+// 6.4; with a buffer of whole huge pages per frame, the zeroing of the 4 MiB each was 0.84
+// CPU-s; packed, 2.64 MiB each. A reused buffer costs nothing. Where the kernel gives no huge
+// pages (THP set to `never`, or none free) the slabs are ordinary memory: the same result,
+// only the faults remain.
 #include <opencv2/core.hpp>
 
 namespace gaitkit {
 
 // A process-wide allocator (it outlives every Mat that uses it). Set it on an empty Mat before
 // create() (or before a read that creates it): `m.allocator = HugePageAllocator();`. Buffers
-// under 2 MiB are ordinary aligned memory, not pooled. At most kPooledBytes of released
-// buffers are kept for reuse; beyond that they are freed.
+// under 1 MiB are ordinary memory, not pooled; larger ones are 64-byte aligned. Every released
+// buffer is handed out again for the same size (the slabs are never freed); beyond
+// kPooledBytes of released buffers, their pages go back to the system until then.
 cv::MatAllocator* HugePageAllocator();
-inline constexpr std::size_t kPooledBytes = std::size_t{256} << 20;
+// Above the colour-learning stretch's 384 MiB (track_video.cc), so its frames, once tracked,
+// stay resident for the overlay's frame cache to fill.
+inline constexpr std::size_t kPooledBytes = std::size_t{512} << 20;
 
 }  // namespace gaitkit
