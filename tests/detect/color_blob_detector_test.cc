@@ -173,5 +173,28 @@ TEST(ColorBlobDetectorTest, ConfidenceFallsForPartlyHiddenDots) {
               half.confidence);
 }
 
+// A dot under ~6 px keeps a confidence over 0.5 even cut (no part of it lies beyond 2.5 px
+// of its centre), but a blob both narrower and lighter than a cut dot is no evidence of a dot
+// at all (a sliver, a speck, or the copy of a foot's dot that H.264 leaves at its footprint):
+// under 0.5. A 4.8 px dot: whole >= 0.9; with 35 % of it showing (minor-axis ratio and colour
+// mass both under 0.6 of a dot's) under 0.5, where the offset model alone gave 0.67.
+TEST(ColorBlobDetectorTest, SmallSliverIsNotConfident) {
+  ColorBlobOptions options;
+  options.expected_area_px = std::numbers::pi * 2.4 * 2.4;
+  options.min_area_px = 2;
+  options.max_area_px = 200;
+  options.min_circularity = 0.2;
+  options.opening_px = 0;
+  const ColorRule green{60, 8, 120, 80};
+  const auto whole = DetectColorBlobs(DiscHsv(2.4, 99, 0), green, options);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_GE(whole[0].confidence, 0.9);
+  const auto sliver = DetectColorBlobs(DiscHsv(2.4, -0.6, 0), green, options);
+  ASSERT_EQ(sliver.size(), 1u);
+  EXPECT_LT(sliver[0].minor_ratio, 0.6);
+  EXPECT_LT(sliver[0].colour_mass_px, 0.6 * options.expected_area_px);
+  EXPECT_LT(sliver[0].confidence, 0.5);
+}
+
 }  // namespace
 }  // namespace gaitkit

@@ -131,5 +131,42 @@ TEST(ColorMarkerTrackerTest, BlobAnUnplacedMarkerCouldClaimIsNotConfident) {
   }
 }
 
+// A 320x240 grey frame with one dot of hue 120 smeared along x over `smear_px` (a 10 px
+// wide stroke with round ends, as a dot swept by the exposure), centred at `centre`.
+cv::Mat Smear(const cv::Point2d& centre, double smear_px) {
+  cv::Mat hsv(240, 320, CV_8UC3, cv::Scalar(0, 0, 110));
+  const auto at = [](double x, double y) {
+    return cv::Point(static_cast<int>(x * 16), static_cast<int>(y * 16));
+  };
+  cv::line(hsv, at(centre.x - smear_px / 2, centre.y), at(centre.x + smear_px / 2, centre.y),
+           cv::Scalar(120, 220, 220), 10, cv::LINE_8, 4);
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  return bgr;
+}
+
+// A smear is at most as long as the marker's path over a frame (plus the dot): a foot moving
+// 20 px a frame smeared over 15 px stays confident; one moving 3 px a frame whose blob is
+// suddenly 30 px longer than the dot (a trail of its colour joined it) is not, though its
+// centroid agrees with its motion; the plain dot after it is confident again.
+TEST(ColorMarkerTrackerTest, BlobLongerThanItsStepIsNotConfident) {
+  ColorMarkerTracker fast = Tracker({Dot("foot", "left", 120)});
+  for (int f = 0; f < 4; ++f) {
+    const std::vector<TrackedMarker> out = fast.Track(Smear({60.0 + 20 * f, 120}, 15));
+    ASSERT_TRUE(out[0].visible) << "frame " << f;
+    if (f > 0) {
+      EXPECT_GE(out[0].confidence, 0.9) << "frame " << f;
+    }
+  }
+  ColorMarkerTracker slow = Tracker({Dot("foot", "left", 120)});
+  for (int f = 0; f < 3; ++f) slow.Track(Smear({100.0 + 3 * f, 120}, 0));
+  std::vector<TrackedMarker> out = slow.Track(Smear({109, 120}, 30));
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_NEAR(out[0].pixel.x(), 109, 0.5);
+  EXPECT_LT(out[0].confidence, 0.5);
+  out = slow.Track(Smear({112, 120}, 0));
+  EXPECT_GE(out[0].confidence, 0.9);
+}
+
 }  // namespace
 }  // namespace gaitkit

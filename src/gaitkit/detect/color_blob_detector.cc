@@ -26,7 +26,9 @@ constexpr double kMinorRatioWhole = 0.85, kMinorRatioNone = 0.6;
 constexpr double kMassRatioWhole = 0.8, kMassRatioNone = 0.45;
 constexpr double kAsymmetryWholeBase = 0.05, kAsymmetryWholePx = 1.4, kAsymmetryGap = 0.08;
 constexpr double kUnknownDiameterPx = 6;  // a dot of radius 3 px when the size is not known
-constexpr double kAtBorderConfidence = 0.49;  // just under 0.5: reported, never confident
+constexpr double kNeverConfident = 0.49;  // just under 0.5: reported, never confident
+// A sliver: narrower than a cut dot gets credit for and lighter than this share of a dot.
+constexpr double kSliverMassRatio = 0.6;
 
 // Full credit at or beyond `whole`, none at `none`, linear between (either order).
 double Credit(double value, double none, double whole) {
@@ -241,6 +243,15 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     }
     blob.completeness = completeness;
     blob.confidence = ConfidenceWithin2Px(completeness, options.expected_area_px, s_hi);
+    // A blob both narrow and light holds too little of a dot to say it is one: a sliver of a
+    // cut dot, a speck, or the fading copy of a dot that H.264 left where a foot had stood.
+    // For dots under ~6 px the offset model above keeps even completeness 0 at 0.67, but of
+    // the 7 confident such blobs over 30 stress scenes (seeds 12, 7, 3) 4 lay 88-200 px off
+    // (seed-3 scene 10: a 4.8 px foot dot's ghost at its footprint, minor ratio 0.42, mass
+    // 0.43) and none was a wholly visible dot; larger dots score under 0.5 here anyway.
+    if (options.expected_area_px > 0 && blob.minor_ratio < kMinorRatioNone &&
+        blob.colour_mass_px < kSliverMassRatio * options.expected_area_px)
+      blob.confidence = std::min(blob.confidence, kNeverConfident);
     // A blob reaching the image's border may have any part of it beyond, whatever its shape
     // says: a smear along the motion keeps its width and its symmetry when the border cuts its
     // end (seed-12 stress_02: a foot entering at 125 px a frame, 4.2 px off with confidence 1),
@@ -249,7 +260,7 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     if (roi.x + box.x == 0 || roi.y + box.y == 0 || roi.x + box.x + box.width == hsv.cols ||
         roi.y + box.y + box.height == hsv.rows) {
       blob.completeness = 0;
-      blob.confidence = std::min(blob.confidence, kAtBorderConfidence);
+      blob.confidence = std::min(blob.confidence, kNeverConfident);
     }
     blobs.push_back(blob);
   }

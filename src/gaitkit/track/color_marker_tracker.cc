@@ -268,7 +268,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       // may be that marker, or a blend at its rim (seed-7 scene 10: a magenta foot entering
       // the view, hue 174 between its gate's 168 and a red ankle's 179, was taken for the
       // ankle, out of view, and reported 40-53 px off with confidence 1).
-      const double own = BetweenColours(i, *best)
+      const double own = BetweenColours(i, *best) || LongerThanItsMotion(i, *best)
                              ? std::min(best->confidence, kUnconfirmedConfidence)
                              : best->confidence;
       const double confidence =
@@ -294,6 +294,23 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       out[i].previous_confidence = states_[i].first_confidence;
   }
   return out;
+}
+
+// A dot smeared by the exposure is at most as long as its path over one frame (the shutter
+// is open at most that long) plus its own width; the blob's length along its major axis, from
+// its SDs as for a uniform smear (L² = 12 (major² - minor²)), beyond that by more than half a
+// diameter holds something else as well: a trail or a second dot of the colour, which pulls
+// its centroid off (seed-3 scene 11: a foot's smear joined by the encoder's trail behind it,
+// 23 px long after a 6.7 px step, 7 px off with confidence 1; over the 30 stress scenes at
+// hand no wholly visible confident blob came within that margin). Known only for a marker
+// found in the frame before.
+bool ColorMarkerTracker::LongerThanItsMotion(std::size_t i, const ColorBlob& blob) const {
+  const State& st = states_[i];
+  if (!st.last || st.missed != 0) return false;
+  const double step_px = (blob.centre_px - *st.last).norm();
+  const double length_px = std::sqrt(
+      12 * std::max(0.0, blob.major_sd_px * blob.major_sd_px - blob.minor_sd_px * blob.minor_sd_px));
+  return length_px > step_px + 1.5 * diameter_px_;
 }
 
 bool ColorMarkerTracker::OneNominalColour(std::size_t i, std::size_t k) const {

@@ -97,6 +97,8 @@ class ColorMarkerTracker {
   void PelvisPartners();
   // The blob's mean hue lies nearer another marker's colour than marker i's.
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob) const;
+  // The blob is longer than marker i's step since the last frame allows a smear to be.
+  bool LongerThanItsMotion(std::size_t i, const ColorBlob& blob) const;
   // The subject file gives markers i and k (nearly) one colour: position tells them apart.
   bool OneNominalColour(std::size_t i, std::size_t k) const;
   // Its mean hue is not clearly nearer marker i's colour than another marker's.
