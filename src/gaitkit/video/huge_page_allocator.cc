@@ -26,10 +26,12 @@ std::size_t RoundUp(std::size_t bytes, std::size_t to) { return (bytes + to - 1)
 // Large buffers are carved back to back out of slabs of huge pages, each slab 2 MiB-aligned
 // and advised MADV_HUGEPAGE: a buffer of its own rounded up to whole huge pages (as this
 // allocator first did) left a 720p frame's 2.64 MiB in 4 MiB, and every byte of a fresh huge
-// page is zeroed, and on a ballooned VM first touched on the host, when the page is first
-// written (bench/speed.sh, perf: the 135 frames held for colour learning cost 0.84 CPU-s of
-// `track`'s 6.5 in clear_page; packed they touch 356 MiB rather than 540). Released buffers are
-// reused for the next request of that size or somewhat less.
+// page is zeroed when the page is first written; on a ballooned VM whose host has taken the
+// memory back (a process started some 20 s after the last one) that first touch costs ~1.7 ms
+// per MiB (perf on bench/speed.sh's 720p clip: the 135 frames held for colour learning took
+// 0.84 CPU-s of `track`'s 6.5 in clear_page; packed they touch 356 MiB rather than 540; right
+// after another run it is ~0.1 ms per MiB). Released buffers are reused for the next request
+// of that size or somewhat less.
 class HugePageMatAllocator : public cv::MatAllocator {
  public:
   cv::UMatData* allocate(int dims, const int* sizes, int type, void* data0, size_t* step,

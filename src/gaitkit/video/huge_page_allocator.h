@@ -4,8 +4,8 @@
 // transparent huge pages (2 MiB), and reused once released instead of given back to the
 // system.
 // Why: every buffer the decoder fills for the first time page-faults once per 4 KiB page, and
-// on this kind of (virtual, ballooned) machine a first touch costs about 1.5 ms per MiB, the
-// host backing the page. On the 10 s 720p bench clip (perf) the 145 frames held while the
+// on this kind of (virtual, ballooned) machine a first touch costs up to ~1.7 ms per MiB when
+// the host backs the page afresh (much less right after another process used the memory). On the 10 s 720p bench clip (perf) the 145 frames held while the
 // colour gates are learned (track_video.cc) took 95 000 faults, about 0.5 CPU-s of `track`'s
 // 6.4; with a buffer of whole huge pages per frame, the zeroing of the 4 MiB each was 0.84
 // CPU-s; packed, 2.64 MiB each. A reused buffer costs nothing. Where the kernel gives no huge
