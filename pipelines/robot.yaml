@@ -50,12 +50,14 @@ metabolic:
   cost_coefficient_j_per_n: 0.225
 
 # Stage options. Every key is optional. The gait-event thresholds are the dove's scaled by
-# geometric similarity (lengths × 2.5, speeds × √2.5 by Froude similarity). Quads are found
-# at half resolution and their edges refined on the full image: on sample_videos/robot_walk
-# that keeps the tag centres within 0.12 px RMS, decodes more motion-blurred tags than full
-# resolution, and is ~3× faster.
+# geometric similarity (lengths × 2.5, speeds × √2.5 by Froude similarity). quad_decimate
+# auto: the quads are found at half resolution (edges refined on the full image) when every
+# tag is at least 28 px across in the video, else at full resolution. On
+# sample_videos/robot_walk (tags 30-43 px) half resolution keeps the tag centres within
+# 0.12 px RMS, decodes more motion-blurred tags than full resolution and is ~3× faster; on
+# tags of 17-27 px it lost most of them (a tarsus tag in 8 of 71 frames, against 48).
 detection:
-  apriltag: {quad_decimate: 2, quad_sigma: 0, refine_edges: true, threads: 1, max_hamming: 1}
+  apriltag: {quad_decimate: auto, quad_sigma: 0, refine_edges: true, threads: 1, max_hamming: 1}
 fit:
   marker_sigma_mm: 0.5
   huber_mm: 5

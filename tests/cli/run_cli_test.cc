@@ -188,6 +188,64 @@ TEST_P(RunEndToEndTest, MatchesTheTruth) {
   }
 }
 
+// Issue 12, "a robot with no strides": a robot of another build (legs 105/150/80 mm, tags of
+// 28-44 mm with other ids and mountings) seen from further away, its tags 17-27 px across.
+// With quad_decimate auto the quads are found at full resolution for tags that small: each
+// tarsus tag is decoded in 48 of its 71 / 47 of its 66 wholly visible frames, where half
+// resolution (the robot file's fixed 2 until now) got 8 and 11, the legs were bridged in
+// 85-89 % of their frames and no stride was measured. Asserted: each tarsus tag in >= 60 % of
+// the frames it is wholly visible in, and a whole stride within 1 % of the true length.
+TEST(RunCliTest, RobotOfAnotherBuildKeepsItsSmallTags) {
+  const fs::path root = GAITKIT_SOURCE_DIR;
+  const fs::path work = gaitkit::testing::TempDir("run_robot_other_build");
+  fs::remove_all(work);
+  const fs::path data = work / "scene", camera = work / "camera.yaml", plane = work / "plane.yaml";
+  const std::string board = "checkerboard:9x6:45";
+  const auto synth = Gaitkit("synth --scene " +
+                             (root / "tests/data/scenes/robot_other_build.yaml").string() +
+                             " -o " + data.string());
+  ASSERT_EQ(synth.code, 0) << synth.out;
+  ASSERT_EQ(Gaitkit("calibrate intrinsics --board " + board + " --images " +
+                    (data / "calibration" / "view_*.jpg").string() + " -o " + camera.string())
+                .code,
+            0);
+  ASSERT_EQ(Gaitkit("calibrate plane --camera " + camera.string() + " --board " + board +
+                    " --image " + (data / "plane_board.jpg").string() + " -o " + plane.string())
+                .code,
+            0);
+  const fs::path out = work / "run";
+  const auto run =
+      Gaitkit("run --no-overlay --subject " +
+              (root / "tests/data/subjects/robot_other_build.yaml").string() + " --camera " +
+              camera.string() + " --plane " + plane.string() + " --video " +
+              (data / "video.mp4").string() + " -o " + out.string());
+  ASSERT_EQ(run.code, 0) << run.out;
+
+  // markers.csv and truth_markers.csv list the same frames and markers in the same order.
+  const Table found = ReadCsv(out / "markers.csv"), truth = ReadCsv(data / "truth_markers.csv");
+  ASSERT_EQ(found.size(), truth.size());
+  std::map<std::string, std::pair<int, int>> tarsus;  // (found, wholly visible)
+  for (std::size_t r = 1; r < truth.size(); ++r) {
+    const std::string& marker = truth[r][2];
+    if (marker.rfind("tarsus_", 0) != 0 || std::stod(truth[r][10]) < 0.999) continue;
+    ASSERT_EQ(found[r][2], marker);
+    ++tarsus[marker].second;
+    tarsus[marker].first += found[r][9] == "1";
+  }
+  ASSERT_EQ(tarsus.size(), 2u);
+  for (const auto& [marker, n] : tarsus) {
+    std::printf("%s decoded in %d of %d wholly visible frames\n", marker.c_str(), n.first,
+                n.second);
+    EXPECT_GE(n.first, 0.6 * n.second) << marker;
+  }
+  const nlohmann::json s = ReadJson(out / "summary.json");
+  const nlohmann::json truth_gait = ReadJson(data / "truth.json")["summary"]["gait"];
+  ASSERT_GE(int(s["gait"]["strides"]), 1) << run.out;
+  const double stride = s["gait"]["stride_length_mm"], stride_truth = truth_gait["stride_length_mm"];
+  std::printf("stride %.1f mm (truth %.1f)\n", stride, stride_truth);
+  EXPECT_LT(std::abs(stride / stride_truth - 1), 0.01);
+}
+
 // Wrong combinations of options are bad usage (2); a bad file is bad input (1), and nothing
 // is written in either case.
 TEST(RunCliTest, BadUsageAndBadInputWriteNothing) {

@@ -192,6 +192,19 @@ TEST(SubjectTest, StageOptionsAreRead) {
   EXPECT_DOUBLE_EQ(robot.contact.height_on_m, 0.010);
   EXPECT_DOUBLE_EQ(robot.fit.huber_m, 0.005);
   EXPECT_TRUE(robot.apriltag.refine_edges);
+  // quad_decimate: auto (the tag tracker picks it from the tags' size), a factor, or an error
+  // naming the key and what it takes.
+  EXPECT_EQ(robot.apriltag.quad_decimate, AprilTagOptions::kAutoDecimate);
+  EXPECT_DOUBLE_EQ(
+      ParseSubject(DoveText() + "\ndetection:\n  apriltag: {quad_decimate: 3}\n", "d.yaml")
+          .apriltag.quad_decimate,
+      3);
+  for (const char* bad : {"fast", "0.5", "[2]"}) {
+    const std::string message =
+        ErrorOf(DoveText() + "\ndetection:\n  apriltag: {quad_decimate: " + bad + "}\n");
+    EXPECT_THAT(message, HasSubstr("quad_decimate")) << bad;
+    EXPECT_THAT(message, HasSubstr("or auto")) << bad;
+  }
 }
 
 TEST(SubjectTest, MissingFileIsNamed) {

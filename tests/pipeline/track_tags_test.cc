@@ -130,7 +130,10 @@ TEST(TrackTagsTest, RobotWalkMeetsTheTrackingTargets) {
     truth_rows[{r.frame, r.marker}] = r;
   std::map<int, std::vector<AprilTagDetection>> whole_frame;
   {
-    const AprilTagDetector detector("tag36h11", robot.apriltag);
+    AprilTagOptions used = robot.apriltag;  // `auto`, as the tracker resolved it
+    used.quad_decimate = report.apriltag_quad_decimate;
+    EXPECT_EQ(used.quad_decimate, 2.0);  // robot_walk's tags are 30-43 px across
+    const AprilTagDetector detector("tag36h11", used);
     cv::VideoCapture video((RobotDir() / "video.mp4").string());
     cv::Mat frame, grey;
     std::set<int> wanted;

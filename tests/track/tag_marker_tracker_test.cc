@@ -408,5 +408,15 @@ TEST(TagMarkerTrackerTest, UnsupportedFamilyNamesTheMarkerAndTheFamiliesKnown) {
   }
 }
 
+// quad_decimate auto: half resolution only when every tag is at least 28 px across (the
+// bundled robot_walk's smallest are 30 px; tags of 17-27 px were mostly lost at half
+// resolution, run_cli_test.cc RobotOfAnotherBuildKeepsItsSmallTags).
+TEST(TagMarkerTrackerTest, AutoDecimationFollowsTheSmallestTag) {
+  EXPECT_EQ(AutoQuadDecimate(17), 1.0);
+  EXPECT_EQ(AutoQuadDecimate(27.9), 1.0);
+  EXPECT_EQ(AutoQuadDecimate(28), 2.0);
+  EXPECT_EQ(AutoQuadDecimate(43), 2.0);
+}
+
 }  // namespace
 }  // namespace gaitkit

@@ -49,7 +49,8 @@ FamilyPtr MakeFamily(const std::string& name) {
 }  // namespace
 
 void AprilTagOptions::Check() const {
-  gaitkit::Check(quad_decimate >= 1.0, "apriltag quad_decimate must be >= 1");
+  gaitkit::Check(quad_decimate >= 1.0 || quad_decimate == kAutoDecimate,
+                 "apriltag quad_decimate must be >= 1 (or auto)");
   gaitkit::Check(quad_sigma >= 0.0, "apriltag quad_sigma must be >= 0");
   gaitkit::Check(threads >= 1, "apriltag threads must be >= 1");
   gaitkit::Check(max_hamming >= 0 && max_hamming <= 3, "apriltag max_hamming must be in 0..3");
@@ -96,6 +97,8 @@ struct AprilTagDetector::Impl {
 AprilTagDetector::AprilTagDetector(const std::string& family, const AprilTagOptions& options)
     : impl_(std::make_unique<Impl>()) {
   options.Check();
+  gaitkit::Check(options.quad_decimate >= 1.0,
+                 "apriltag detector: quad_decimate 'auto' must be resolved to a factor >= 1 first");
   impl_->family = MakeFamily(family);
   impl_->max_hamming = options.max_hamming;
   impl_->detector = apriltag_detector_create();

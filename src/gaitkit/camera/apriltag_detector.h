@@ -14,12 +14,15 @@ namespace gaitkit {
 
 struct AprilTagOptions {
   // 1 = full resolution: the quads are fitted on every pixel, which sub-pixel corners need.
+  // kAutoDecimate: chosen from the tags' size in the image by whoever knows it (the tag
+  // tracker, tag_marker_tracker.cc); a detector needs it resolved to a factor >= 1.
+  static constexpr double kAutoDecimate = 0;
   double quad_decimate = 1.0;
   double quad_sigma = 0.0;
   bool refine_edges = true;
   int threads = 1;
   int max_hamming = 1;  // bits corrected; more raises false positives on small tags
-  void Check() const;
+  void Check() const;   // a factor >= 1 or kAutoDecimate, and the rest in range
 };
 
 struct AprilTagDetection {

@@ -258,9 +258,19 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
     if (auto a = detection->Optional("apriltag")) {
       a->CheckKeys({"quad_decimate", "quad_sigma", "refine_edges", "threads", "max_hamming"});
       if (auto v = a->Optional("quad_decimate")) {
-        s->apriltag.quad_decimate =
-            v->PositiveNumber("a decimation factor >= 1 (1 = full resolution)");
-        if (s->apriltag.quad_decimate < 1) v->Fail("expected a decimation factor >= 1");
+        const std::string expected = "a decimation factor >= 1 (1 = full resolution) or auto";
+        // A list or map is not "auto": PositiveNumber below names what is expected.
+        bool is_auto = false;
+        try {
+          is_auto = v->String() == "auto";
+        } catch (const Error&) {
+        }
+        if (is_auto) {
+          s->apriltag.quad_decimate = AprilTagOptions::kAutoDecimate;
+        } else {
+          s->apriltag.quad_decimate = v->PositiveNumber(expected);
+          if (s->apriltag.quad_decimate < 1) v->Fail("expected " + expected);
+        }
       }
       if (auto v = a->Optional("quad_sigma"))
         s->apriltag.quad_sigma = v->NonNegativeNumber("a blur sigma in px, >= 0");

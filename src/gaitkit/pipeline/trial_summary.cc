@@ -167,6 +167,7 @@ nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& 
           {"colour_gates", {{"frames_examined", report.colour_learning_frames},
                             {"hue_shift", report.colour_hue_shift},
                             {"markers", gates}}},
+          {"apriltag_quad_decimate", report.apriltag_quad_decimate},
           {"fps", report.fps},
           {"frames_read", report.frames_read},
           {"frames_expected", report.frames_expected},

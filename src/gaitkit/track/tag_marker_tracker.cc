@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "gaitkit/detect/tag_detection.h"
@@ -22,10 +23,26 @@ void TagTrackerOptions::Check() const {
                  "tag tracker: the decision margins must be >= 0 (and full_margin > 0)");
 }
 
+// Half resolution for the quads (edges refined on the full image) when every tag is at least
+// kMinDecimatedTagPx across, else full resolution. On sample_videos/robot_walk (tags 30-43 px)
+// half resolution decodes a few more motion-blurred tags (tarsus_L in 78 of 83 frames against
+// 76, tarsus_R 73 against 72) and is ~3x faster; on a robot of another build seen from further
+// away (tags 17-27 px: 105/150/80 mm legs, 28-44 mm tags, 960x540 at 50 fps, CRF 26) it found
+// the tarsus tag in 8 of 71 frames, full resolution in 48 (tibia 30 against 53).
+double AutoQuadDecimate(double smallest_tag_px) {
+  constexpr double kMinDecimatedTagPx = 28;
+  return smallest_tag_px >= kMinDecimatedTagPx ? 2.0 : 1.0;
+}
+
 TagMarkerTracker::TagMarkerTracker(std::vector<MarkerSpec> markers, const DhChain& chain,
                                    const TagTrackerOptions& options)
     : markers_(std::move(markers)), options_(options), states_(markers_.size()) {
   options_.Check();
+  if (options_.detector.quad_decimate == AprilTagOptions::kAutoDecimate) {
+    double smallest_m = std::numeric_limits<double>::infinity();
+    for (const MarkerSpec& m : markers_) smallest_m = std::min(smallest_m, m.size_m);
+    options_.detector.quad_decimate = AutoQuadDecimate(smallest_m * options_.px_per_m);
+  }
   std::map<std::string, int> family_index;
   std::map<std::pair<std::string, int>, std::string> used;
   for (const MarkerSpec& m : markers_) {

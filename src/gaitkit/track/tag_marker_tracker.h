@@ -51,6 +51,10 @@ struct TagTrackerOptions {
   void Check() const;
 };
 
+// The quad decimation for tags whose smallest is `smallest_tag_px` across (edge, in the
+// image): what `quad_decimate: auto` in the subject file resolves to (tag_marker_tracker.cc).
+double AutoQuadDecimate(double smallest_tag_px);
+
 struct TrackedTag {
   bool visible = false;
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // the tag's centre, OpenCV convention
@@ -75,6 +79,8 @@ class TagMarkerTracker {
   // Throws Error naming the marker for an unsupported family or a tag used twice.
   TagMarkerTracker(std::vector<MarkerSpec> markers, const DhChain& chain,
                    const TagTrackerOptions& options);
+  // The detector's quad decimation (options.detector's, `auto` resolved: AutoQuadDecimate).
+  double quad_decimate() const { return options_.detector.quad_decimate; }
   ~TagMarkerTracker();
   TagMarkerTracker(const TagMarkerTracker&) = delete;
   TagMarkerTracker& operator=(const TagMarkerTracker&) = delete;

@@ -210,6 +210,7 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     options.fps = report->fps;
     try {
       tag_tracker = std::make_unique<TagMarkerTracker>(tag_markers, model.chain, options);
+      report->apriltag_quad_decimate = tag_tracker->quad_decimate();
     } catch (const Error& e) {
       throw Error(model.source + ": " + e.what());
     }

@@ -45,6 +45,9 @@ struct TrackReport {
   std::vector<LearnedColourGate> colour_gates;
   double colour_hue_shift = 0;
   int colour_learning_frames = 0;  // frames the learner examined
+  // The AprilTag quad decimation used (the subject's, or what its `auto` resolved to, from the
+  // tags' size in the image); 0 when no tag was tracked.
+  double apriltag_quad_decimate = 0;
 };
 
 // Tracks `video` and returns the rows; throws Error (naming the file and what was expected)
