@@ -26,7 +26,6 @@ constexpr double kMinorRatioWhole = 0.85, kMinorRatioNone = 0.6;
 constexpr double kMassRatioWhole = 0.8, kMassRatioNone = 0.45;
 constexpr double kAsymmetryWholeBase = 0.05, kAsymmetryWholePx = 1.4, kAsymmetryGap = 0.08;
 constexpr double kUnknownDiameterPx = 6;  // a dot of radius 3 px when the size is not known
-constexpr double kNeverConfident = 0.49;  // just under 0.5: reported, never confident
 // A sliver: narrower than a cut dot gets credit for and lighter than this share of a dot.
 constexpr double kSliverMassRatio = 0.6;
 
@@ -251,7 +250,7 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     // 0.43) and none was a wholly visible dot; larger dots score under 0.5 here anyway.
     if (options.expected_area_px > 0 && blob.minor_ratio < kMinorRatioNone &&
         blob.colour_mass_px < kSliverMassRatio * options.expected_area_px)
-      blob.confidence = std::min(blob.confidence, kNeverConfident);
+      blob.confidence = std::min(blob.confidence, kNotConfident);
     // A blob reaching the image's border may have any part of it beyond, whatever its shape
     // says: a smear along the motion keeps its width and its symmetry when the border cuts its
     // end (seed-12 stress_02: a foot entering at 125 px a frame, 4.2 px off with confidence 1),
@@ -260,7 +259,7 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     if (roi.x + box.x == 0 || roi.y + box.y == 0 || roi.x + box.x + box.width == hsv.cols ||
         roi.y + box.y + box.height == hsv.rows) {
       blob.completeness = 0;
-      blob.confidence = std::min(blob.confidence, kNeverConfident);
+      blob.confidence = std::min(blob.confidence, kNotConfident);
     }
     blobs.push_back(blob);
   }

@@ -51,6 +51,11 @@ struct ColorBlob {
   double confidence = 0;
 };
 
+// The cap on a point that is reported but must not count as confident (just under 0.5): a
+// blob at the image border or a sliver (DetectColorBlobs), a marker found without a frame
+// before it or on a doubtful blob (color_marker_tracker.cc).
+inline constexpr double kNotConfident = 0.49;
+
 // Distance between two OpenCV hues on their 0-180 circle.
 double HueDistance(double a, double b);
 

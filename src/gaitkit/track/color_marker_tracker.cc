@@ -100,8 +100,6 @@ void ColorMarkerTracker::PelvisPartners() {
 namespace {
 // A marker lost with nothing to search near is looked for in the whole frame this often.
 constexpr int kLostSearchEveryFrames = 2;
-// The confidence of a marker found without a frame before it (see Track).
-constexpr double kUnconfirmedConfidence = 0.49;
 }  // namespace
 
 // Another candidate that passed every gate, lies a marker diameter or more from the best (so
@@ -269,10 +267,10 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       // the view, hue 174 between its gate's 168 and a red ankle's 179, was taken for the
       // ankle, out of view, and reported 40-53 px off with confidence 1).
       const double own = BetweenColours(i, *best) || LongerThanItsMotion(i, *best)
-                             ? std::min(best->confidence, kUnconfirmedConfidence)
+                             ? std::min(best->confidence, kNotConfident)
                              : best->confidence;
       const double confidence =
-          st.found_streak < 2 ? std::min(own, kUnconfirmedConfidence) : own;
+          st.found_streak < 2 ? std::min(own, kNotConfident) : own;
       if (st.found_streak == 1) st.first_confidence = own;
       out[i] = {true, best->centre_px, confidence};
       placed_hue[i] = best->mean_hue;
@@ -353,7 +351,7 @@ void ColorMarkerTracker::ClaimableByMissing(const std::vector<double>& placed_hu
       if (k == i || (*out)[k].visible || OneNominalColour(i, k)) continue;
       const ColorRule& theirs = *markers_[k].color;
       if (HueDistance(placed_hue[i], theirs.hue) > theirs.hue_tol) continue;
-      m.confidence = std::min(m.confidence, kUnconfirmedConfidence);
+      m.confidence = std::min(m.confidence, kNotConfident);
       State& st = states_[i];
       if (st.found_streak == 1) st.first_confidence = std::min(st.first_confidence, m.confidence);
       break;
