@@ -3,6 +3,7 @@
 // keeps its memory bound.
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -137,10 +138,29 @@ TEST(HugePageAllocator, ReusesReleasedBuffersAndNeverHeldOnes) {
   // written afresh). Under the sanitizer build a buffer freed twice is a reported failure here.
   const std::size_t pooled = gaitkit::kPooledBytes / (720 * 1280 * 3);
   std::vector<cv::Mat> many;
-  for (std::size_t k = 0; k < pooled + 16; ++k) many.push_back(make(720, 1280));
+  for (std::size_t k = 0; k < pooled + 16; ++k) {
+    many.push_back(make(720, 1280));
+    many.back().setTo(cv::Scalar(1, 1, 1));  // resident
+  }
   std::set<const uchar*> released;
   for (const cv::Mat& m : many) released.insert(m.data);
-  many.clear();
+  const uchar* const first_released = many.front().data;
+  const uchar* const last_released = many.back().data;
+  many.clear();  // released front to back: the last ones exceed the bound
+  // Resident 4 KiB pages inside a buffer (mincore): the first one released is kept, the last
+  // one's pages were given back.
+  auto resident_pages = [](const uchar* data) {
+    const std::size_t page = 4096;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
+    const std::size_t bytes = (720 * 1280 * 3 - page) / page * page;
+    std::vector<unsigned char> in_core(bytes / page);
+    EXPECT_EQ(mincore(reinterpret_cast<void*>(begin), bytes, in_core.data()), 0);
+    std::size_t n = 0;
+    for (unsigned char page_flags : in_core) n += page_flags & 1;
+    return n;
+  };
+  EXPECT_EQ(resident_pages(first_released), (720 * 1280 * 3 - 4096) / 4096);
+  EXPECT_EQ(resident_pages(last_released), 0u);
   std::size_t reused = 0;
   for (std::size_t k = 0; k < pooled + 16; ++k) {
     many.push_back(make(720, 1280));
