@@ -147,6 +147,19 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
                                              "': the next touchdown was timed"));
   EXPECT_THAT(named[0], ::testing::HasSubstr("33.3 ms"));
   EXPECT_THAT(named[0], ::testing::HasSubstr("up to 8 %"));
+  // Unseen for 3 frames before it (12-14), the foot may have landed anywhere in them (a
+  // robot's blurred tags at 30 fps, stress robot_03: 3.2 frames late): the warning counts
+  // them, 1 + 3 frames, 4 × 33.3 ms of the 0.44 s stride. The lift-off at 0.35 s (frame
+  // 10.5, between seen frames) is counted the same: the speed at frame 11 rests on frame 12.
+  for (int k = 12; k <= 14; ++k) input.legs[0].observed[k] = false;
+  const GaitAnalysis gap = AnalyseGait(input, GaitOptions{});
+  ASSERT_EQ(gap.strides.size(), 2u);
+  const std::vector<std::string> counted = timing(gap);
+  ASSERT_EQ(counted.size(), 1u) << ::testing::PrintToString(gap.warnings);
+  EXPECT_THAT(counted[0], ::testing::HasSubstr(
+                              "its lift-off (4 frames) and the next touchdown (4 frames) were"));
+  EXPECT_THAT(counted[0], ::testing::HasSubstr("where the foot was not seen"));
+  EXPECT_THAT(counted[0], ::testing::HasSubstr("up to 30 %, its duty factor by up to 0.301"));
 }
 
 // Stride velocity comes only from hips the markers placed at both touchdowns (stress seed 7

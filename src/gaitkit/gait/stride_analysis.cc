@@ -47,6 +47,21 @@ class Clip {
     }
     return true;
   }
+  // The frames a speed-threshold event at t may be off by: one, plus the unseen frames that
+  // adjoin the four its speeds rest on (each speed a central difference of its neighbours),
+  // where the fit's prior drew the foot. A foot that reappears already planted after a gap (a
+  // robot's tags blurred through the swing at 30 fps: stress robot_03) gets its touchdown at
+  // its first seen frames, 3.2 frames after the real one there, inside its 8-frame gap. A lone
+  // unseen frame adds none: the fit spans one frame between seen ones closely (seed-7 scene
+  // 8: a touchdown 6 ms from the truth at 49 fps across one).
+  int ThresholdEventFrames(const std::vector<bool>& observed, double t) const {
+    if (observed.empty()) return 1;
+    const double u = std::clamp((t - time_s_.front()) / dt_, 0.0, n_ - 1.0);
+    int before = 0, after = 0;
+    for (int k = static_cast<int>(std::floor(u)) - 1; k >= 0 && !observed[k]; --k) ++before;
+    for (int k = static_cast<int>(std::ceil(u)) + 1; k < n_ && !observed[k]; ++k) ++after;
+    return 1 + (before > 1 ? before : 0) + (after > 1 ? after : 0);
+  }
 
  private:
   const std::vector<double>& time_s_;
@@ -462,34 +477,47 @@ void CheckFloorAgainstFeet(const GaitInput& input, const GaitOptions& options,
 }
 
 // A stride whose touchdowns only the speed threshold timed (each can be about a frame off:
-// stress_02's came 32 ms late at 30 fps) is named when that frame could move its duration by
-// more than `flag_fraction` (issue 12: no stride off by over 5 % without a warning). At 30 fps
-// one such touchdown is 9 % of a dove's 0.36 s stride; at 60 fps 4.6 %, not named. The duty
-// factor's share is said in the same warning.
-void EventTimingWarnings(const Clip& clip, const PlausibilityOptions& options,
-                         GaitAnalysis* out) {
+// stress_02's came 32 ms late at 30 fps, more next to frames where the foot was not seen) is
+// named when those frames could move its duration by more than `flag_fraction` (issue 12: no
+// stride off by over 5 % without a warning). At 30 fps one such touchdown is 9 % of a dove's
+// 0.36 s stride; at 60 fps 4.6 %, not named. The duty factor's share is said in the same
+// warning.
+void EventTimingWarnings(const GaitInput& input, const Clip& clip,
+                         const PlausibilityOptions& options, GaitAnalysis* out) {
   const double dt = clip.dt();
   for (const Stride& s : out->strides) {
-    const int duration_events = s.touchdown_by_threshold + s.next_touchdown_by_threshold;
-    const int stance_events = s.touchdown_by_threshold + s.liftoff_by_threshold;
-    const double duration_share = duration_events * dt / s.duration_s;
-    const double duty_shift = stance_events * dt / s.duration_s;
+    const std::vector<bool>& seen = input.legs[s.leg].observed;
+    auto frames = [&](bool by_threshold, double t) {
+      return by_threshold ? clip.ThresholdEventFrames(seen, t) : 0;
+    };
+    const int touchdown = frames(s.touchdown_by_threshold, s.touchdown_s);
+    const int liftoff = frames(s.liftoff_by_threshold, s.liftoff_s);
+    const int next = frames(s.next_touchdown_by_threshold, s.next_touchdown_s);
+    const double duration_share = (touchdown + next) * dt / s.duration_s;
+    const double duty_shift = (touchdown + liftoff) * dt / s.duration_s;
     if (!(duration_share > options.flag_fraction)) continue;
     std::ostringstream w;
     w.precision(3);
     w << "stride " << s.index << " of leg '" << out->legs[s.leg].name << "': ";
     std::vector<std::string> which;
-    if (s.touchdown_by_threshold) which.push_back("its touchdown");
-    if (s.liftoff_by_threshold) which.push_back("its lift-off");
-    if (s.next_touchdown_by_threshold) which.push_back("the next touchdown");
+    auto name = [&](int n, const char* event) {
+      if (n == 0) return;
+      which.push_back(std::string(event) + (n == 1 ? "" : " (" + std::to_string(n) + " frames)"));
+    };
+    name(touchdown, "its touchdown");
+    name(liftoff, "its lift-off");
+    name(next, "the next touchdown");
     for (std::size_t i = 0; i < which.size(); ++i)
       w << (i == 0 ? "" : i + 1 == which.size() ? " and " : ", ") << which[i];
+    const bool unseen = std::max({touchdown, liftoff, next}) > 1;
     w << (which.size() == 1 ? " was" : " were")
       << " timed by the foot's speed alone (its height did not show the moment), which can be "
-      << "about a frame (" << dt * 1e3 << " ms) off: its duration (" << s.duration_s
+      << "about a frame (" << dt * 1e3 << " ms) off"
+      << (unseen ? ", and by the frames beside it where the foot was not seen, as counted" : "")
+      << ": its duration (" << s.duration_s
       << " s), frequency and velocity may be off by up to " << std::lround(100 * duration_share)
       << " %";
-    if (stance_events > 0) w << ", its duty factor by up to " << duty_shift;
+    if (touchdown + liftoff > 0) w << ", its duty factor by up to " << duty_shift;
     w << " (a higher frame rate, or the foot seen around its events, narrows it)";
     out->warnings.push_back(w.str());
   }
@@ -565,7 +593,7 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   SummariseTrial(input, &out);
   SummariseLegs(input, options, dropped, clip, &out);
   CheckFloorAgainstFeet(input, options, &out);
-  EventTimingWarnings(clip, options.plausibility, &out);
+  EventTimingWarnings(input, clip, options.plausibility, &out);
   StrideCountWarnings(&out);
   return out;
 }
