@@ -8,8 +8,17 @@ and no value is chosen by hand. Writes tests/stress/scenes/<name>/{scene.yaml,su
 The subject is the reference dove (pipelines/dove.yaml) scaled by the scene's bird size:
 lengths x s, masses x s^3, inertias x s^5, with the scene's marker sizes and hues.
 
-    python3 tests/stress/generate_scenes.py            # rewrite the committed scenes
+    python3 tests/stress/generate_scenes.py            # rewrite the committed bird scenes
     python3 tests/stress/generate_scenes.py --seed 7 --count 20 --out /tmp/other  # unseen ones
+    python3 tests/stress/generate_scenes.py --robot    # the committed robot scenes
+
+With --robot the scenes are the bird-leg robot (AprilTags, pipelines/robot.yaml) of other
+builds, as a roboticist with their own robot would use gaitkit: link lengths 0.7-1.4 x
+robot.yaml's with each link's share varied, tags of other ids, sizes (about 12-45 px
+across; the committed six 16-35 px) and mountings, another trunk width, and the camera,
+imaging and gait knobs drawn as for the birds. The subject is robot.yaml with that build's
+lengths, masses and tags; its stage options (gait-event thresholds included) are
+robot.yaml's unchanged, as a user would keep them.
 
 Python's random.Random is the same on every platform for a given seed.
 """
@@ -21,6 +30,7 @@ import re
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DOVE = os.path.join(ROOT, "pipelines", "dove.yaml")
+ROBOT = os.path.join(ROOT, "pipelines", "robot.yaml")
 
 # Marker hue sets (OpenCV hue, 0-180), near leg (left: hip, knee, ankle, foot) then far leg.
 # Neighbouring hues of one set are at least 15 apart (the dove's hue_tol is 6).
@@ -91,66 +101,127 @@ def scaled_subject(scale, sizes_mm, hues):
             f"{scale:.3f}. Do not edit.\n" + "\n".join(out) + "\n")
 
 
+def draw_shared(st):
+    """The knobs birds and robots share: camera, lens, imaging, light and walk."""
+    return dict(
+        fps=st.choice(FPS_CHOICES),
+        exposure_ms=st.uniform(1.0, 10.0),
+        noise=st.uniform(1.0, 5.0),
+        crf=st.uniform(18.0, 30.99),
+        fx=st.uniform(450.0, 850.0),
+        tilt_deg=st.uniform(0.0, 15.0),
+        roll_deg=st.uniform(-4.0, 4.0),
+        k1=st.uniform(-0.30, 0.10),
+        flicker=st.uniform(0.0, 0.25),
+        flicker_period=st.uniform(0.15, 1.5),
+        direction=st.choice(["right", "left"]),
+        placement=st.choice(["centred", "entering", "leaving"]),
+        occluded=st.choice([True, False]),
+        profile=st.choice(SWING_PROFILES),
+        hip_share=st.uniform(0.30, 0.46),   # hip height as a share of the frame height
+        stride_factor=st.uniform(0.85, 1.10),
+        freq_factor=st.uniform(0.90, 1.10),
+        duty=st.uniform(0.58, 0.70),
+    )
+
+
+def walk_and_camera(rng, seed, k, kn, stride_mm, freq_hz, strides, hip_mm, px_per_mm,
+                    width_px, height_px):
+    """Scene k's walk placement, camera, imaging and calibration sections (YAML text after
+    the gait's first keys), and the walk's start X and direction sign for the occluder."""
+    path_mm = stride_mm * strides
+    view_mm = width_px / px_per_mm
+    direction = kn["direction"][k]
+    sign = 1 if direction == "right" else -1
+    # Hip X at t = 0: centred walks cross the middle; an entering subject starts with its hip
+    # at the edge it comes from, a leaving one ends with its hip at the far edge.
+    placement = kn["placement"][k]
+    if placement == "centred":
+        start = -sign * 0.5 * path_mm
+    elif placement == "entering":
+        start = -sign * 0.5 * view_mm
+    else:
+        start = sign * (0.5 * view_mm - path_mm)
+    fps = kn["fps"][k]
+    exp = min(kn["exposure_ms"][k], 0.9e3 / fps)
+    # Sub-frames over the exposure: one per 2 px of the fastest foot's smear.
+    swing_s = (1 - kn["duty"][k]) / freq_hz
+    foot_peak_mm_s = 1.875 * stride_mm / swing_s
+    smear_px = foot_peak_mm_s * exp * 1e-3 * px_per_mm
+    subframes = max(3, min(16, math.ceil(smear_px / 2)))
+    distance_mm = kn["fx"][k] / px_per_mm
+    look_y = 0.75 * hip_mm
+    cam_y = look_y + distance_mm * math.tan(math.radians(kn["tilt_deg"][k]))
+    fx, k1 = kn["fx"][k], kn["k1"][k]
+    text = f"""  direction: {direction}
+  start_x_mm: {start:.1f}
+"""
+    tail = f"""camera:
+  width_px: {width_px}
+  height_px: {height_px}
+  fps: {fps}
+  fx: {fx:.1f}
+  fy: {fx:.1f}
+  cx: {width_px / 2 + rng.uniform(-6, 6):.1f}
+  cy: {height_px / 2 + rng.uniform(-6, 6):.1f}
+  distortion: [{k1:.4f}, {-0.3 * k1:.4f}, {rng.uniform(-5e-4, 5e-4):.5f}, {rng.uniform(-5e-4, 5e-4):.5f}, 0.0]
+  position_mm: [0, {cam_y:.1f}, {distance_mm:.1f}]
+  look_at_mm: [0, {look_y:.1f}, 0]
+  roll_deg: {kn["roll_deg"][k]:.2f}
+imaging:
+  seed: {seed * 100 + k}
+  noise_sd: {kn["noise"][k]:.2f}
+  exposure_ms: {exp:.2f}
+  blur_subframes: {subframes}
+  supersample: 3
+  lighting_amplitude: {kn["flicker"][k]:.3f}
+  lighting_period_s: {kn["flicker_period"][k]:.3f}
+  crf: {int(kn["crf"][k])}
+calibration:
+  board: checkerboard:9x6:{max(8, round(0.18 * view_mm / 10))}
+  views: 3
+  plane_board_corner0_mm: [0, 0]
+"""
+    return text, tail, start, sign, path_mm, exp
+
+
+def occluder_yaml(rng, start, sign, path_mm, hip_mm, width_mm, near_z_mm):
+    # A feeder post crossing the legs: in the middle third of the walk, hiding the lower legs
+    # (up to 30-70 % of the hip height), 15-40 mm in front of the subject's nearest side.
+    x = start + sign * path_mm * rng.uniform(0.33, 0.67)
+    return f"""occluder:
+  x_mm: {x:.1f}
+  width_mm: {rng.uniform(*width_mm):.1f}
+  top_mm: {hip_mm * rng.uniform(0.3, 0.7):.1f}
+  z_mm: {near_z_mm + rng.uniform(15, 40):.1f}
+"""
+
+
 def generate(seed, count, prefix):
     rng = random.Random(seed)
     st = Strata(rng, count)
     scale = st.uniform(0.7, 1.5)
     marker_px = st.uniform(4.0, 14.0)
     hue_set = st.choice(list(range(len(HUE_SETS))))
-    fps = st.choice(FPS_CHOICES)
-    exposure_ms = st.uniform(1.0, 10.0)
-    noise = st.uniform(1.0, 5.0)
-    crf = st.uniform(18.0, 30.99)
-    fx = st.uniform(450.0, 850.0)
-    tilt_deg = st.uniform(0.0, 15.0)
-    roll_deg = st.uniform(-4.0, 4.0)
-    k1 = st.uniform(-0.30, 0.10)
-    flicker = st.uniform(0.0, 0.25)
-    flicker_period = st.uniform(0.15, 1.5)
-    direction = st.choice(["right", "left"])
-    placement = st.choice(["centred", "entering", "leaving"])
-    occluded = st.choice([True, False])
-    profile = st.choice(SWING_PROFILES)
-    hip_share = st.uniform(0.30, 0.46)   # hip height as a share of the frame height
-    stride_factor = st.uniform(0.85, 1.10)
-    freq_factor = st.uniform(0.90, 1.10)
-    duty = st.uniform(0.58, 0.70)
+    kn = draw_shared(st)
     scenes = []
     for k in range(count):
         s = scale[k]
         leg_mm = sum(DOVE_LEG_MM) * s
         hip_mm = 0.72 * leg_mm
-        px_per_mm = hip_share[k] * HEIGHT_PX / hip_mm
+        px_per_mm = kn["hip_share"][k] * HEIGHT_PX / hip_mm
         size_mm = marker_px[k] / px_per_mm
-        distance_mm = fx[k] / px_per_mm
-        stride_mm = 182 * s * stride_factor[k]
-        freq_hz = 2.27 / math.sqrt(s) * freq_factor[k]   # dynamic similarity: f ~ 1/sqrt(L)
+        stride_mm = 182 * s * kn["stride_factor"][k]
+        freq_hz = 2.27 / math.sqrt(s) * kn["freq_factor"][k]   # dynamic similarity: f ~ 1/sqrt(L)
         strides = 3
-        clip_s = strides / freq_hz
-        path_mm = stride_mm * freq_hz * clip_s
-        view_mm = WIDTH_PX / px_per_mm
-        sign = 1 if direction[k] == "right" else -1
-        # Hip X at t = 0: centred walks cross the middle; an entering bird starts with its hip
-        # at the edge it comes from, a leaving one ends with its hip at the far edge.
-        if placement[k] == "centred":
-            start = -sign * 0.5 * path_mm
-        elif placement[k] == "entering":
-            start = -sign * 0.5 * view_mm
-        else:
-            start = sign * (0.5 * view_mm - path_mm)
-        exp = min(exposure_ms[k], 0.9e3 / fps[k])
-        # Sub-frames over the exposure: one per 2 px of the fastest foot's smear.
-        swing_s = (1 - duty[k]) / freq_hz
-        foot_peak_mm_s = 1.875 * stride_mm / swing_s
-        smear_px = foot_peak_mm_s * exp * 1e-3 * px_per_mm
-        subframes = max(3, min(16, math.ceil(smear_px / 2)))
-        look_y = 0.75 * hip_mm
-        cam_y = look_y + distance_mm * math.tan(math.radians(tilt_deg[k]))
+        walk, tail, start, sign, path_mm, exp = walk_and_camera(
+            rng, seed, k, kn, stride_mm, freq_hz, strides, hip_mm, px_per_mm, WIDTH_PX,
+            HEIGHT_PX)
         name = f"{prefix}{k:02d}"
         sizes = [size_mm] * 8
         scene = f"""# Generated by tests/stress/generate_scenes.py (seed {seed}, scene {k}). Do not edit.
-# bird x{s:.3f}, markers {marker_px[k]:.1f} px ({size_mm:.2f} mm), hue set {hue_set[k]}, {fps[k]} fps,
-# exposure {exp:.2f} ms, CRF {int(crf[k])}, {placement[k]} {direction[k]}, swing {profile[k]}{", occluder" if occluded[k] else ""}.
+# bird x{s:.3f}, markers {marker_px[k]:.1f} px ({size_mm:.2f} mm), hue set {hue_set[k]}, {kn["fps"][k]} fps,
+# exposure {exp:.2f} ms, CRF {int(kn["crf"][k])}, {kn["placement"][k]} {kn["direction"][k]}, swing {kn["profile"][k]}{", occluder" if kn["occluded"][k] else ""}.
 name: {name}
 subject:
   file: subject.yaml
@@ -158,48 +229,135 @@ subject:
 gait:
   stride_length_mm: {stride_mm:.2f}
   stride_frequency_hz: {freq_hz:.4f}
-  duty_factor: {duty[k]:.3f}
+  duty_factor: {kn["duty"][k]:.3f}
   strides: {strides}
-  direction: {direction[k]}
-  start_x_mm: {start:.1f}
-  posture: {{clearance_mm: {14 * s:.2f}, swing_profile: {profile[k]}}}
-camera:
-  width_px: {WIDTH_PX}
-  height_px: {HEIGHT_PX}
-  fps: {fps[k]}
-  fx: {fx[k]:.1f}
-  fy: {fx[k]:.1f}
-  cx: {WIDTH_PX / 2 + rng.uniform(-6, 6):.1f}
-  cy: {HEIGHT_PX / 2 + rng.uniform(-6, 6):.1f}
-  distortion: [{k1[k]:.4f}, {-0.3 * k1[k]:.4f}, {rng.uniform(-5e-4, 5e-4):.5f}, {rng.uniform(-5e-4, 5e-4):.5f}, 0.0]
-  position_mm: [0, {cam_y:.1f}, {distance_mm:.1f}]
-  look_at_mm: [0, {look_y:.1f}, 0]
-  roll_deg: {roll_deg[k]:.2f}
-imaging:
-  seed: {seed * 100 + k}
-  noise_sd: {noise[k]:.2f}
-  exposure_ms: {exp:.2f}
-  blur_subframes: {subframes}
-  supersample: 3
-  lighting_amplitude: {flicker[k]:.3f}
-  lighting_period_s: {flicker_period[k]:.3f}
-  crf: {int(crf[k])}
-calibration:
-  board: checkerboard:9x6:{max(8, round(0.18 * view_mm / 10))}
-  views: 3
-  plane_board_corner0_mm: [0, 0]
-"""
-        if occluded[k]:
-            # A feeder post crossing the legs: in the middle third of the walk, hiding the
-            # lower legs (up to 30-70 % of the hip height), in front of the near leg.
-            x = start + sign * path_mm * rng.uniform(0.33, 0.67)
-            scene += f"""occluder:
-  x_mm: {x:.1f}
-  width_mm: {rng.uniform(8, 20) * s:.1f}
-  top_mm: {hip_mm * rng.uniform(0.3, 0.7):.1f}
-  z_mm: {12 * s + rng.uniform(15, 40):.1f}
-"""
+{walk}  posture: {{clearance_mm: {14 * s:.2f}, swing_profile: {kn["profile"][k]}}}
+{tail}"""
+        if kn["occluded"][k]:
+            scene += occluder_yaml(rng, start, sign, path_mm, hip_mm, (8 * s, 20 * s), 12 * s)
         subject = scaled_subject(s, sizes, HUE_SETS[hue_set[k]])
+        scenes.append((name, scene, subject))
+    return scenes
+
+
+# pipelines/robot.yaml's build: link lengths (mm) and its tags' segments.
+ROBOT_LEG_MM = (109.5, 154.25, 82.25)
+ROBOT_WIDTH_PX, ROBOT_HEIGHT_PX = 800, 450
+TAG_IDS = 587  # tag36h11's codes
+
+
+def robot_subject(s, links_mm, trunk_half_mm, leg_offset_mm, tags):
+    """robot.yaml with another build: its links, trunk, masses and tags replaced."""
+    out = []
+    lines = open(ROBOT).read().splitlines()
+    while lines[0].startswith("#"):
+        lines.pop(0)  # robot.yaml's own description
+    for line in lines:
+        m = re.match(r"(\s*- \{name: (knee|ankle|foot), +alpha_deg: 0, a_mm: *)([0-9.]+)(.*)", line)
+        if line.startswith("mass_g:"):
+            line = f"mass_g: {2400 * s**3:.4g}"
+        elif line.startswith("species:"):
+            line = "species: bird-leg biped robot (a build drawn by the stress suite)"
+        elif line.startswith("source:"):
+            line = 'source: "pipelines/robot.yaml with drawn link lengths, masses and tags"'
+        elif re.match(r"\s*- \{name: (femur|tibiotarsus|tarsometatarsus), +frame:", line):
+            line = re.sub(r"radius_mm: \[([0-9.]+), ([0-9.]+)\]",
+                          lambda r: f"radius_mm: [{float(r.group(1)) * s:.1f}, "
+                                    f"{float(r.group(2)) * s:.1f}]", line)
+        elif m:
+            link = links_mm[["knee", "ankle", "foot"].index(m.group(2))]
+            line = f"{m.group(1)}{link:.2f}{m.group(4)}"
+        elif line.startswith("  - {name: trunk, "):
+            line = (f"  - {{name: trunk,           frame: base,  length_mm: {245 * s:.1f}, "
+                    f"radius_mm: [{45 * s:.1f}, {45 * s:.1f}]}}")
+        elif "lateral_offset_mm:" in line and line.startswith("  - {name: left"):
+            line = f"  - {{name: left,  lateral_offset_mm: {leg_offset_mm:.1f}}}"
+        elif "lateral_offset_mm:" in line and line.startswith("  - {name: right"):
+            line = f"  - {{name: right, lateral_offset_mm: {-leg_offset_mm:.1f}}}"
+        elif re.match(r"\s*- \{name: \w+, +leg:", line):
+            continue  # the build's own tags follow `markers:`
+        elif line.startswith("markers:"):
+            out.append(line)
+            for name, leg, joint, offset, size, tag_id in tags:
+                lateral = f" lateral_offset_mm: {trunk_half_mm:.1f}," if joint == "base" else ""
+                out.append(f"  - {{name: {name}, leg: {leg}, joint: {joint}, offset_mm: "
+                           f"[{offset[0]:.1f}, {offset[1]:.1f}],{lateral} size_mm: {size:.1f}, "
+                           f"tag: {{family: tag36h11, id: {tag_id}}}}}")
+            continue
+        elif re.match(r"\s*walk: +\{stride_length_mm", line):
+            continue  # the scene gives its gait
+        elif line.startswith("gaits:"):
+            out.append("gaits: {}")
+            continue
+        out.append(line)
+    return ("# Generated by tests/stress/generate_scenes.py --robot: pipelines/robot.yaml of "
+            f"another build (x{s:.3f}). Do not edit.\n" + "\n".join(out) + "\n")
+
+
+def generate_robots(seed, count, prefix):
+    # Its own stream: the robot scenes of seed N do not follow the bird scenes of seed N.
+    rng = random.Random(seed * 7919 + 1)
+    st = Strata(rng, count)
+    scale = st.uniform(0.7, 1.4)
+    femur_share = st.uniform(0.85, 1.15)   # each link against robot.yaml's proportion
+    tibia_share = st.uniform(0.85, 1.15)
+    tarsus_share = st.uniform(0.85, 1.15)
+    # The smallest tag (on the tarsometatarsus) as a share of its link: about 12-35 px across at
+    # the hip shares drawn (0.30-0.46 of the frame height), the femur's and tibia's up to 45 px.
+    tag_share = st.uniform(0.25, 0.50)
+    tag_growth = st.uniform(1.0, 1.4)      # femur and tibia tags against the tarsus tag
+    mount = st.uniform(0.35, 0.65)          # a tag's centre along its link
+    trunk_half = st.uniform(0.75, 1.25)     # against robot.yaml's 60 mm
+    kn = draw_shared(st)
+    scenes = []
+    for k in range(count):
+        s = scale[k]
+        links = [ROBOT_LEG_MM[0] * s * femur_share[k], ROBOT_LEG_MM[1] * s * tibia_share[k],
+                 ROBOT_LEG_MM[2] * s * tarsus_share[k]]
+        hip_mm = 0.72 * sum(links)
+        px_per_mm = kn["hip_share"][k] * ROBOT_HEIGHT_PX / hip_mm
+        tarsus_tag = tag_share[k] * links[2]
+        leg_tag = [min(tarsus_tag * tag_growth[k], 0.45 * links[i]) for i in (0, 1)]
+        trunk_half_mm = 60 * s * trunk_half[k]
+        leg_offset_mm = 0.75 * trunk_half_mm
+        ids = rng.sample(range(TAG_IDS), 7)
+        tags = [("trunk_tag", "left", "base", (rng.uniform(20, 50) * s, rng.uniform(50, 80) * s),
+                 min(1.3 * leg_tag[0], 60 * s), ids[0])]
+        for j, (leg, suffix) in enumerate((("left", "L"), ("right", "R"))):
+            for i, (name, joint, size) in enumerate((("femur", "hip", leg_tag[0]),
+                                                      ("tibia", "knee", leg_tag[1]),
+                                                      ("tarsus", "ankle", tarsus_tag))):
+                along = links[i] * (mount[k] + rng.uniform(-0.05, 0.05))
+                across = rng.uniform(-6, 6) * s
+                tags.append((f"{name}_{suffix}", leg, joint, (along, across), size,
+                             ids[1 + 3 * j + i]))
+        stride_mm = 455 * s * kn["stride_factor"][k]
+        freq_hz = 1.44 / math.sqrt(s) * kn["freq_factor"][k]   # f ~ 1/sqrt(L)
+        strides = 3
+        walk, tail, start, sign, path_mm, exp = walk_and_camera(
+            rng, seed, k, kn, stride_mm, freq_hz, strides, hip_mm, px_per_mm, ROBOT_WIDTH_PX,
+            ROBOT_HEIGHT_PX)
+        name = f"{prefix}{k:02d}"
+        tag_px = [t[4] * px_per_mm for t in tags]
+        scene = f"""# Generated by tests/stress/generate_scenes.py --robot (seed {seed}, scene {k}). Do not edit.
+# robot x{s:.3f}: links {links[0]:.1f}/{links[1]:.1f}/{links[2]:.1f} mm, tags {min(tag_px):.1f}-{max(tag_px):.1f} px, {kn["fps"][k]} fps,
+# exposure {exp:.2f} ms, CRF {int(kn["crf"][k])}, {kn["placement"][k]} {kn["direction"][k]}, swing {kn["profile"][k]}{", occluder" if kn["occluded"][k] else ""}.
+name: {name}
+subject:
+  file: subject.yaml
+  style: robot
+  trunk_half_width_mm: {trunk_half_mm:.1f}
+gait:
+  stride_length_mm: {stride_mm:.2f}
+  stride_frequency_hz: {freq_hz:.4f}
+  duty_factor: {kn["duty"][k]:.3f}
+  strides: {strides}
+{walk}  posture: {{hip_height_mm: {hip_mm:.1f}, clearance_mm: {0.1 * sum(links):.1f}, hip_bob_mm: {0.012 * sum(links):.1f}, hip_surge_mm: {0.01 * sum(links):.1f}, swing_profile: {kn["profile"][k]}}}
+{tail}"""
+        if kn["occluded"][k]:
+            scene += occluder_yaml(rng, start, sign, path_mm, hip_mm, (25 * s, 60 * s),
+                                   trunk_half_mm)
+        subject = robot_subject(s, links, trunk_half_mm, leg_offset_mm, tags)
         scenes.append((name, scene, subject))
     return scenes
 
@@ -207,11 +365,16 @@ calibration:
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seed", type=int, default=12)
-    ap.add_argument("--count", type=int, default=12)
-    ap.add_argument("--prefix", default="stress_")
+    ap.add_argument("--robot", action="store_true", help="robots of other builds, not birds")
+    ap.add_argument("--count", type=int)
+    ap.add_argument("--prefix")
     ap.add_argument("--out", default=os.path.join(ROOT, "tests", "stress", "scenes"))
     a = ap.parse_args()
-    for name, scene, subject in generate(a.seed, a.count, a.prefix):
+    if a.robot:
+        scenes = generate_robots(a.seed, a.count or 6, a.prefix or "robot_")
+    else:
+        scenes = generate(a.seed, a.count or 12, a.prefix or "stress_")
+    for name, scene, subject in scenes:
         d = os.path.join(a.out, name)
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, "scene.yaml"), "w") as f:

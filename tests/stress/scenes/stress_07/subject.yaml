@@ -76,6 +76,12 @@ gait_events:                # contact = foot near the floor line and nearly stil
   floor_still_speed_mm_s: 50          # a foot slower than this is planted (floor line)...
   floor_still_fraction_of_walk: 0.1   # ...or than 0.1 x the walking speed, if larger
   floor_min_still_s: 0.04
+  # Strides kept out of the means, each listed with its reason (strides.csv `status`):
+  stride_outlier_mad: 4               # beyond 4 robust SDs of the pooled median length or duration...
+  stride_outlier_min_fraction: 0.05   # ...and beyond 5 % of it
+  stride_flag_fraction: 0.05          # kept but warned: more than 5 % from the median
+  stride_fall_hip_fraction: 0.6       # across a fall: the hip below 0.6 x its median height
+  stride_stop_speed_fraction: 0.25    # across a stop: the hip's pace below 0.25 x the walk's
 smoothing:                  # joint rates and accelerations for the energy model
   method: savitzky_golay
   cutoff_hz: 12             # a dove's joint angles carry little above ~10 Hz at 2-3 Hz strides
