@@ -43,6 +43,8 @@ double WrapDeg(double a) { return std::remainder(a, 360.0); }
 struct TagScores {
   int whole = 0, found = 0, visible = 0, visible_found = 0, swaps = 0;
   int hidden_reports = 0, hidden_confident = 0;
+  int unoriented = 0;      // found by their look (tag_marker_tracker.h): a position, no angle
+  int unoriented_off = 0;  // ...of those, 2 px or more from the truth
   double rms_px = 0, rms_angle_deg = 0, rms_mm = 0, trunk_rms_mm = 0, max_hidden_conf = 0;
   std::vector<std::pair<int, std::string>> missed;  // wholly visible but not found
 };
@@ -60,6 +62,7 @@ TagScores Score(const std::vector<MarkerRow>& rows, const Eigen::Vector2d& origi
     const MarkerRow& t = truth.at({r.frame, r.marker});
     const double err = r.visible ? std::hypot(r.u_px - t.u_px, r.v_px - t.v_px) : 1e9;
     s.swaps += testing::SwapsOf(r, truth);
+    s.unoriented_off += r.visible && !std::isfinite(r.angle_deg) && err >= 2;
     if (t.visible) {
       ++s.visible;
       s.visible_found += r.visible && err < 2;
@@ -71,7 +74,11 @@ TagScores Score(const std::vector<MarkerRow>& rows, const Eigen::Vector2d& origi
       if (r.visible && err < 2) {
         ++s.found;
         sq_px += err * err;
-        sq_angle += std::pow(WrapDeg(r.angle_deg - t.angle_deg), 2);
+        if (std::isfinite(r.angle_deg)) {
+          sq_angle += std::pow(WrapDeg(r.angle_deg - t.angle_deg), 2);
+        } else {
+          ++s.unoriented;
+        }
         const double e_mm =
             std::hypot(r.x_mm + origin_mm.x() - t.x_mm, r.y_mm + origin_mm.y() - t.y_mm);
         if (t.joint == "base") {
@@ -88,7 +95,7 @@ TagScores Score(const std::vector<MarkerRow>& rows, const Eigen::Vector2d& origi
     }
   }
   s.rms_px = std::sqrt(sq_px / std::max(1, s.found));
-  s.rms_angle_deg = std::sqrt(sq_angle / std::max(1, s.found));
+  s.rms_angle_deg = std::sqrt(sq_angle / std::max(1, s.found - s.unoriented));
   s.rms_mm = std::sqrt(sq_mm / std::max(1, legs));
   s.trunk_rms_mm = std::sqrt(sq_trunk / std::max(1, trunks));
   return s;
@@ -159,8 +166,9 @@ TEST(TrackTagsTest, RobotWalkMeetsTheTrackingTargets) {
     EXPECT_GE(speed_px, 20.0) << name << " frame " << frame;
   }
   EXPECT_EQ(tracker_losses, 0);
-  // What the detector allows here: 445 of 456 (97.6 %). Known shortfall against the 99 % the
-  // colour markers are held to (issue 17): the limit stays at today's 97 % and says so.
+  // What the detector allows here: 445 of 456 (97.6 %); with the tracker also looking for the
+  // tags it cannot decode (tag_marker_tracker.h), 448 (98.2 %). Known shortfall against the
+  // 99 % the colour markers are held to (issue 17): the limit stays at 97 % and says so.
   if (s.found < 0.99 * s.whole) {
     std::printf("KNOWN SHORTFALL (issue 17): tags found in %.1f %% of marker-frames; target 99 %%\n",
                 100.0 * s.found / s.whole);
@@ -180,8 +188,15 @@ TEST(TrackTagsTest, RobotWalkMeetsTheTrackingTargets) {
   // 45 mm it came out ~4 mm RMS off (a 1.4 % scale); at its own depth it is as good as the
   // leg tags.
   EXPECT_LT(s.trunk_rms_mm, 0.3);
-  // Every tag row carries an orientation where it is visible, and none where it is not.
-  for (const MarkerRow& r : rows) EXPECT_EQ(r.visible, std::isfinite(r.angle_deg)) << r.marker;
+  // No orientation where a tag is not visible; a visible one without it was found by its
+  // look, not decoded, and none of those is 2 px or more off.
+  for (const MarkerRow& r : rows) {
+    if (!r.visible) {
+      EXPECT_FALSE(std::isfinite(r.angle_deg)) << r.marker;
+    }
+  }
+  std::printf("found by their look: %d within 2 px, %d further\n", s.unoriented, s.unoriented_off);
+  EXPECT_EQ(s.unoriented_off, 0);
 }
 
 TEST(TrackTagsTest, RobotWalkOnTheCalibratedPlaneIsOffsetByTheBoardCorner) {
@@ -252,7 +267,10 @@ TEST(TrackTagsTest, MixedSubjectTracksTagsAndDotsAndWritesTheAngleColumn) {
     // markers.csv keeps 4 decimals.
     EXPECT_NEAR(r.u_px, e.u_px, 1e-4);
     EXPECT_NEAR(r.x_mm, e.x_mm, 1e-4);
-    EXPECT_NEAR(r.angle_deg, e.angle_deg, 1e-4);
+    EXPECT_EQ(std::isfinite(r.angle_deg), std::isfinite(e.angle_deg));  // NaN: found by look
+    if (std::isfinite(e.angle_deg)) {
+      EXPECT_NEAR(r.angle_deg, e.angle_deg, 1e-4);
+    }
   }
   EXPECT_EQ(dots, report.frames_read);
   fs::remove_all(out);

@@ -128,28 +128,27 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_10", "duty_factor_error", 0.053},  // 0.0351 (h25 event rule; 0.06025 before)
     // The robot scenes (generate_scenes.py --robot, first run 2026-12-24). Every confident
     // point is within 3 px, angles within 0.8° RMS, and lengths, frequencies and velocities
-    // within 0.4 % wherever strides were measured, except robot_03. The misses share one
-    // cause: AprilTags smeared by a 4-8 ms shutter through the swing are not decoded (none
-    // is decoded as another), so the near leg's tags are missed in 5-16 % of their wholly
-    // visible frames and the fit bridges 14-30 % of a leg's frames. robot_05 (leaving the
-    // view behind an occluder) has no touchdown seen before and after a whole stride;
-    // robot_03 (30 fps, 7.9 ms) has one stride whose touchdowns came 3.2 frames late, after
-    // the foot was unseen for 8 frames: its warning counts those frames (up to 106 %, duty
-    // up to 1).
-    {"robot_00", "near_leg_missed_share", 0.071},  // 0.0470
-    {"robot_00", "bridged_visible_share", 0.28},   // 0.180
-    {"robot_01", "near_leg_missed_share", 0.18},   // 0.119
-    {"robot_01", "bridged_visible_share", 0.45},   // 0.295
-    {"robot_03", "near_leg_missed_share", 0.24},   // 0.159
+    // within 0.7 % wherever strides were measured, except robot_03. The misses share one
+    // cause: AprilTags smeared by a 4-8 ms shutter through the swing are not decoded; found
+    // by their look as well (tag_marker_tracker.h), the near leg's tags are missed in 1-15 %
+    // of their wholly visible frames (5-16 % decoded alone) and the fit bridges 1-25 % of a
+    // leg's frames (4-30 %). robot_03 (30 fps, 7.9 ms) has one stride whose touchdowns came
+    // 3.2 frames late, after the foot was unseen for 8 frames: its warning counts those
+    // frames (up to 106 %, duty up to 1). robot_03 and robot_05 (leaving the view behind an
+    // occluder) each have one whole stride seen, at the margin: a build's rounding may lose
+    // it, so no_strides is guarded at 1 there. Bounds: 1.5 x the values with the looks.
+    {"robot_01", "near_leg_missed_share", 0.093},  // 0.0615 (0.119 decoded alone)
+    {"robot_01", "bridged_visible_share", 0.35},   // 0.230 (0.295)
+    {"robot_03", "near_leg_missed_share", 0.24},   // 0.153 (0.159)
     {"robot_03", "stride_frequency_error", 0.035},  // 0.0229
     {"robot_03", "duty_factor_error", 0.28},       // 0.184
-    {"robot_03", "bridged_visible_share", 0.38},   // 0.25
-    {"robot_04", "near_leg_missed_share", 0.12},   // 0.0749
-    {"robot_04", "duty_factor_error", 0.038},      // 0.0249
-    {"robot_04", "bridged_visible_share", 0.22},   // 0.143
-    {"robot_05", "near_leg_missed_share", 0.17},   // 0.109
-    {"robot_05", "no_strides", 1},                 // no whole stride seen
-    {"robot_05", "bridged_visible_share", 0.28},   // 0.181
+    {"robot_03", "bridged_visible_share", 0.38},   // 0.25 (0.25)
+    {"robot_03", "no_strides", 1},                 // 1 stride
+    {"robot_04", "near_leg_missed_share", 0.033},  // 0.0214 (0.0749)
+    {"robot_04", "duty_factor_error", 0.033},      // 0.0218 (0.0249)
+    {"robot_05", "near_leg_missed_share", 0.11},   // 0.0688 (0.109)
+    {"robot_05", "bridged_visible_share", 0.084},  // 0.0556 (0.181)
+    {"robot_05", "no_strides", 1},                 // 1 stride (none decoded alone)
 };
 
 const Shortfall* FindShortfall(const std::string& scene, const std::string& metric) {

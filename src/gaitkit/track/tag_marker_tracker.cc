@@ -1,9 +1,11 @@
 #include "gaitkit/track/tag_marker_tracker.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <opencv2/imgproc.hpp>
 
 #include "gaitkit/detect/tag_detection.h"
 #include "gaitkit/util/error.h"
@@ -21,6 +23,12 @@ void TagTrackerOptions::Check() const {
                  "lost_search_interval >= 1");
   gaitkit::Check(min_decision_margin >= 0 && full_margin > 0,
                  "tag tracker: the decision margins must be >= 0 (and full_margin > 0)");
+  blurred.Check();
+  gaitkit::Check(blurred_coast_frames >= 0 && blurred_confident_lead >= 0 &&
+                     blurred_confidence >= 0 && blurred_confidence <= 1 &&
+                     blurred_doubtful_confidence >= 0 && blurred_doubtful_confidence <= 1,
+                 "tag tracker: blurred_coast_frames and the lead must be >= 0, the "
+                 "confidences in [0, 1]");
 }
 
 // Half resolution for the quads (edges refined on the full image) when every tag is at least
@@ -67,6 +75,7 @@ TagMarkerTracker::TagMarkerTracker(std::vector<MarkerSpec> markers, const DhChai
     detector_of_.push_back(it->second);
     const AprilTagBits bits = AprilTagCells(tag.family, tag.id);
     border_ratio_.push_back(double(bits.total_width) / bits.width_at_border);
+    patterns_.push_back(DrawTagPattern(bits));
   }
 
   // Rigid pairs: tag b's frame hangs off tag a's frame through fixed rows only (frame 0, the
@@ -336,12 +345,56 @@ void TagMarkerTracker::DropLinkViolations(
   }
 }
 
+void TagMarkerTracker::FindByLook(const cv::Mat& bgr, const SearchPlan& plan,
+                                  std::vector<std::optional<AprilTagDetection>>* chosen,
+                                  std::vector<std::optional<double>>* look_lead) {
+  const int n = static_cast<int>(markers_.size());
+  look_lead->assign(n, std::nullopt);
+  if (!options_.blurred_search) return;
+  bool grey_ready = false;
+  for (int i = 0; i < n; ++i) {
+    const State& st = states_[i];
+    // Followed up to the last frame, with a step to smear along.
+    if ((*chosen)[i] || !st.last || !st.velocity || st.missed != 0 || !plan.prediction[i] ||
+        st.since_decode >= options_.blurred_coast_frames) {
+      continue;
+    }
+    if (!grey_ready) {
+      if (bgr.type() == CV_8UC3) {
+        cv::cvtColor(bgr, whole_grey_, cv::COLOR_BGR2GRAY);
+      } else {
+        whole_grey_ = bgr;
+      }
+      grey_ready = true;
+    }
+    // The last outline moved and turned on as over the last frame.
+    const Eigen::Rotation2Dd turn(st.turn_rad);
+    std::array<Eigen::Vector2d, 4> outline;
+    for (int k = 0; k < 4; ++k)
+      outline[k] = *st.last + *st.velocity + turn * (st.corners_px[k] - *st.last);
+    std::vector<const TagPattern*> rivals;
+    for (int j = 0; j < n; ++j)
+      if (j != i) rivals.push_back(&patterns_[j]);
+    const std::optional<BlurredTagMatch> m = MatchBlurredTag(
+        whole_grey_, patterns_[i], outline, *st.velocity, plan.gate[i], rivals, options_.blurred);
+    if (!m) continue;
+    AprilTagDetection d;
+    d.id = markers_[i].tag->id;
+    d.corners_px = m->corners_px;
+    d.decision_margin = 0;  // loses every tie in the link check to a decoded tag
+    (*chosen)[i] = d;
+    (*look_lead)[i] = m->lead;
+  }
+}
+
 std::vector<TrackedTag> TagMarkerTracker::Update(
-    const std::vector<std::optional<AprilTagDetection>>& chosen) {
+    const std::vector<std::optional<AprilTagDetection>>& chosen,
+    const std::vector<std::optional<double>>& look_lead) {
   const int n = static_cast<int>(markers_.size());
   std::vector<TrackedTag> out(n);
   for (int i = 0; i < n; ++i) {
     State& st = states_[i];
+    ++st.since_decode;
     if (!chosen[i]) {
       ++st.missed;
       continue;
@@ -353,7 +406,19 @@ std::vector<TrackedTag> TagMarkerTracker::Update(
     t.corners_px = d.corners_px;
     t.hamming = d.hamming;
     t.decision_margin = d.decision_margin;
-    t.confidence = std::min(1.0, d.decision_margin / options_.full_margin) / (1 << d.hamming);
+    t.decoded = !look_lead[i];
+    if (t.decoded) {
+      t.confidence = std::min(1.0, d.decision_margin / options_.full_margin) / (1 << d.hamming);
+    } else {
+      t.confidence = *look_lead[i] >= options_.blurred_confident_lead
+                         ? options_.blurred_confidence
+                         : options_.blurred_doubtful_confidence;
+    }
+    if (t.decoded) {
+      st.since_decode = 0;
+    } else {
+      ++stats_.found_by_look;
+    }
     // The step from the last sighting, spread over the frames in between when only a couple
     // were missed; after a longer gap the old motion says little.
     if (st.last && st.missed <= 2) {
@@ -361,10 +426,18 @@ std::vector<TrackedTag> TagMarkerTracker::Update(
     } else {
       st.velocity.reset();
     }
+    // The outline's turn per frame, from its bottom edge then and now.
+    if (st.last && st.missed == 0) {
+      const Eigen::Vector2d a = st.corners_px[1] - st.corners_px[0];
+      const Eigen::Vector2d b = t.corners_px[1] - t.corners_px[0];
+      st.turn_rad = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    } else {
+      st.turn_rad = 0;
+    }
     st.last = t.pixel;
     st.corners_px = t.corners_px;
     st.missed = 0;
-    st.edge_px = TagEdgePx(d);
+    if (t.decoded) st.edge_px = TagEdgePx(d);  // a look keeps the decoded size
   }
   return out;
 }
@@ -376,7 +449,14 @@ std::vector<TrackedTag> TagMarkerTracker::Track(const cv::Mat& bgr) {
   const std::vector<std::vector<AprilTagDetection>> candidates = Detect(bgr, &plan);
   std::vector<std::optional<AprilTagDetection>> chosen = Choose(plan, candidates);
   DropLinkViolations(&chosen);
-  std::vector<TrackedTag> out = Update(chosen);
+  std::vector<std::optional<double>> look_lead;
+  FindByLook(bgr, plan, &chosen, &look_lead);
+  if (std::any_of(look_lead.begin(), look_lead.end(), [](const auto& l) { return l.has_value(); })) {
+    DropLinkViolations(&chosen);
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+      if (!chosen[i]) look_lead[i].reset();
+  }
+  std::vector<TrackedTag> out = Update(chosen, look_lead);
   ++frame_;
   ++stats_.frames;
   return out;

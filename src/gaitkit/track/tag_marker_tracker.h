@@ -16,6 +16,13 @@
 // Confidence: libapriltag's decision margin (the mean grey-level distance of the data bits
 // from their threshold) over `full_margin`, capped at 1, halved for each corrected bit:
 // confidence = min(1, margin / full_margin) / 2^hamming.
+//
+// A tag followed in the last frame that no decode finds (smeared by the shutter while its
+// segment swings) is looked for by its look near its prediction (detect/blurred_tag_match.h),
+// for up to blurred_coast_frames frames after its last decode; a match counts as the tag's
+// position only (no orientation: the outline's turn is tried in steps) and, as every
+// found tag, must keep the rigid links. Its confidence comes from how clearly one place
+// looks like the tag (blurred_confident_lead, below).
 
 #include <Eigen/Core>
 #include <array>
@@ -25,6 +32,7 @@
 #include <vector>
 
 #include "gaitkit/camera/apriltag_detector.h"
+#include "gaitkit/detect/blurred_tag_match.h"
 #include "gaitkit/geometry/dh_chain.h"
 #include "gaitkit/geometry/marker_set.h"
 
@@ -48,6 +56,18 @@ struct TagTrackerOptions {
   double link_slack_px = 4;      // plus this, for blur and the tags' different depths
   double min_decision_margin = 10;  // below this a decode is too weak to trust
   double full_margin = 50;          // the margin that earns confidence 1
+  bool blurred_search = true;       // look for undecoded tags by their look (above)
+  BlurredTagOptions blurred;
+  int blurred_coast_frames = 12;    // at most this many frames after the tag's last decode
+  // A look's confidence: `blurred_confidence` when it leads the runner-up place by
+  // blurred_confident_lead or more, else `blurred_doubtful_confidence` (reported, not
+  // confident). Measured on 12 robot scenes the suite does not run (generate_scenes.py
+  // --robot, seeds 5 and 9): of 537 looks leading by 0.2 or more, 99.3 % within 2 px of the
+  // truth and none beyond 3 px (2.7 px at most); of the 23 leading by 0.1-0.2, 3 beyond 3 px
+  // (up to 32 px). On the suite's own six: 214, all within 1 px.
+  double blurred_confident_lead = 0.2;
+  double blurred_confidence = 0.9;
+  double blurred_doubtful_confidence = 0.49;
   void Check() const;
 };
 
@@ -62,6 +82,8 @@ struct TrackedTag {
   int hamming = 0;
   double decision_margin = 0;
   double confidence = 0;
+  bool decoded = true;  // false: found by its look; corners_px are then the predicted
+                        // outline moved there, and the tag's orientation is not measured
 };
 
 // What the tracker did, for reports and the benchmark.
@@ -71,6 +93,7 @@ struct TagTrackerStats {
   int windows_searched = 0;
   double window_px = 0;  // pixels searched in windows, summed over frames
   int rejected_gate = 0, rejected_size = 0, rejected_link = 0, rejected_margin = 0;
+  int found_by_look = 0;  // tag-frames found by their look (not decoded)
 };
 
 class TagMarkerTracker {
@@ -97,6 +120,8 @@ class TagMarkerTracker {
     int missed = 0;                               // frames since it was last seen
     double edge_px = 0;                           // its size when last seen
     std::array<Eigen::Vector2d, 4> corners_px{};  // its outline when last seen
+    int since_decode = 1 << 20;                   // frames since it was last decoded
+    double turn_rad = 0;  // its outline's turn per frame, when the last two frames had it
   };
   // Two tags whose frames are rigidly linked (no joint between them but the second's own):
   // their centres stay between min_m and max_m apart whatever the joint angle.
@@ -126,8 +151,14 @@ class TagMarkerTracker {
       const SearchPlan& plan, const std::vector<std::vector<AprilTagDetection>>& candidates);
   // Drops tags until every rigid link between chosen tags holds.
   void DropLinkViolations(std::vector<std::optional<AprilTagDetection>>* chosen);
+  // Tags followed in the last frame that no decode found this frame, looked for by their
+  // look (their match's lead in `look_lead`; empty for a decoded tag).
+  void FindByLook(const cv::Mat& bgr, const SearchPlan& plan,
+                  std::vector<std::optional<AprilTagDetection>>* chosen,
+                  std::vector<std::optional<double>>* look_lead);
   // The frame's result, and each tag's state (last sighting, velocity, size) moved on.
-  std::vector<TrackedTag> Update(const std::vector<std::optional<AprilTagDetection>>& chosen);
+  std::vector<TrackedTag> Update(const std::vector<std::optional<AprilTagDetection>>& chosen,
+                                 const std::vector<std::optional<double>>& look_lead);
 
   std::optional<Eigen::Vector2d> Prediction(const State& st) const;
   double Gate(const State& st) const;
@@ -140,11 +171,13 @@ class TagMarkerTracker {
   std::vector<std::unique_ptr<AprilTagDetector>> detectors_;  // one per family
   std::vector<int> detector_of_;                              // per marker
   std::vector<double> border_ratio_;  // per marker: white-border square ÷ black square
+  std::vector<TagPattern> patterns_;  // per marker: its drawn cells, for FindByLook
   std::vector<Link> links_;
   std::vector<State> states_;
   int frame_ = 0;
   int last_full_frame_ = -1000000;
   cv::Mat grey_;
+  cv::Mat whole_grey_;  // the frame in grey, for FindByLook
   TagTrackerStats stats_;
 };
 

@@ -265,7 +265,9 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
               TagPoseInPlane(plane, tracked[k].corners_px, tracked[k].pixel, offset[tag_index[k]]);
           r.u_px = tracked[k].pixel.x(), r.v_px = tracked[k].pixel.y();
           r.x_mm = pose.centre_m.x() * kMToMm, r.y_mm = pose.centre_m.y() * kMToMm;
-          r.angle_deg = pose.angle_rad * kRadToDeg;
+          // A tag found by its look has a position only (tag_marker_tracker.h).
+          r.angle_deg = tracked[k].decoded ? pose.angle_rad * kRadToDeg
+                                           : std::numeric_limits<double>::quiet_NaN();
           r.visible = true;
           r.confidence = tracked[k].confidence;
         } catch (const Error&) {
