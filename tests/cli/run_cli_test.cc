@@ -193,8 +193,9 @@ TEST_P(RunEndToEndTest, MatchesTheTruth) {
 // With quad_decimate auto the quads are found at full resolution for tags that small: each
 // tarsus tag is decoded in 48 of its 71 / 47 of its 66 wholly visible frames, where half
 // resolution (the robot file's fixed 2 until now) got 8 and 11, the legs were bridged in
-// 85-89 % of their frames and no stride was measured. Asserted: each tarsus tag in >= 60 % of
-// the frames it is wholly visible in, and a whole stride within 1 % of the true length.
+// 85-89 % of their frames and no stride was measured; with the smeared ones found by their
+// look as well, 64 and 60. Asserted: each tarsus tag in >= 60 % of the frames it is wholly
+// visible in, and a whole stride within 1 % of the true length.
 TEST(RunCliTest, RobotOfAnotherBuildKeepsItsSmallTags) {
   const fs::path root = GAITKIT_SOURCE_DIR;
   const fs::path work = gaitkit::testing::TempDir("run_robot_other_build");
@@ -234,8 +235,8 @@ TEST(RunCliTest, RobotOfAnotherBuildKeepsItsSmallTags) {
   }
   ASSERT_EQ(tarsus.size(), 2u);
   for (const auto& [marker, n] : tarsus) {
-    std::printf("%s decoded in %d of %d wholly visible frames\n", marker.c_str(), n.first,
-                n.second);
+    std::printf("%s found (decoded, or by its look) in %d of %d wholly visible frames\n",
+                marker.c_str(), n.first, n.second);
     EXPECT_GE(n.first, 0.6 * n.second) << marker;
   }
   const nlohmann::json s = ReadJson(out / "summary.json");
