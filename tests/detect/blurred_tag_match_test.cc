@@ -75,7 +75,7 @@ TEST(BlurredTagMatchTest, FindsASmearedTagAtItsMidExposureCentre) {
 }
 
 // Another tag of the family where this one was predicted is not this one: its own cells
-// explain the pixels better than this id's (or nothing matches at all).
+// explain the pixels better than this id's, so nothing is found.
 TEST(BlurredTagMatchTest, AnotherIdIsNotTakenForIt) {
   const Eigen::Vector2d centre(120, 80), direction(1, 0);
   const cv::Mat grey = Frame(4, Outline(centre, 24, 0), 6, direction, 2);
@@ -83,9 +83,8 @@ TEST(BlurredTagMatchTest, AnotherIdIsNotTakenForIt) {
   const TagPattern other = DrawTagPattern(AprilTagCells("tag36h11", 4));
   const auto m = MatchBlurredTag(grey, own, Outline(centre, 24, 0), 8 * direction, 8, {&other},
                                  BlurredTagOptions{});
-  if (m) {
-    EXPECT_LT(m->identity_margin, 0);
-  }
+  EXPECT_FALSE(m.has_value()) << "score " << m->score << ", identity margin "
+                              << m->identity_margin;
 }
 
 // Nothing where the tag is not: a plain background, or the tag leaving the frame.

@@ -147,7 +147,8 @@ cv::Mat MaskedNccMap(const cv::Mat& image, const cv::Mat& patch, const cv::Mat& 
       const double si = sum_i.at<float>(y, x);
       const double var = sum_ii.at<float>(y, x) - si * si / n;
       const double d = std::sqrt(std::max(0.0, var) * centred_sq);
-      out.at<float>(y, x) = d > 1e-9 ? static_cast<float>(std::clamp(num.at<float>(y, x) / d, -1.0, 1.0)) : -1.f;
+      const double r = d > 1e-9 ? std::clamp(num.at<float>(y, x) / d, -1.0, 1.0) : -1.0;
+      out.at<float>(y, x) = static_cast<float>(r);
     }
   }
   return out;
@@ -246,9 +247,8 @@ std::optional<BlurredTagMatch> MatchBlurredTag(const cv::Mat& grey, const TagPat
   const double mid_share = options.smear_shares[options.smear_shares.size() / 2];
   const std::optional<Scores> coarse = score(cells, 0, mid_share * step, {0, 0}, search);
   if (!coarse) return std::nullopt;
-  double coarse_best = 0;
   cv::Point coarse_at;
-  cv::minMaxLoc(coarse->map, nullptr, &coarse_best, nullptr, &coarse_at);
+  cv::minMaxLoc(coarse->map, nullptr, nullptr, nullptr, &coarse_at);
   const cv::Point coarse_shift = coarse_at - cv::Point(search, search);
   std::optional<BlurredTagMatch> best;
   double best_turn = 0, best_smear = 0;

@@ -59,8 +59,10 @@ TagPattern DrawTagPattern(const AprilTagBits& bits, int cell_px = 4);
 
 // The tag of `pattern` in `grey` (CV_8UC1, the whole frame) near `outline_px` (its predicted
 // black-square corners), moving `step_px` a frame, searched `search_px` around the
-// prediction. Nothing when the best score is under options.min_score, the tag would leave
-// the frame, or it is too small (under 6 px across) to tell.
+// prediction; `rivals` are the other tags it could be taken for (the same cell grid).
+// Nothing when the best score is under options.min_score, its lead under options.min_lead,
+// a rival or the greyed-out bits explain the pixels as well (identity_margin <= 0), the tag
+// would leave the frame, or it is too small (under 6 px across) to tell.
 std::optional<BlurredTagMatch> MatchBlurredTag(const cv::Mat& grey, const TagPattern& pattern,
                                                const std::array<Eigen::Vector2d, 4>& outline_px,
                                                const Eigen::Vector2d& step_px, double search_px,

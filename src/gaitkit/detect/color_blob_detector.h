@@ -53,7 +53,8 @@ struct ColorBlob {
 
 // The cap on a point that is reported but must not count as confident (just under 0.5): a
 // blob at the image border or a sliver (DetectColorBlobs), a marker found without a frame
-// before it or on a doubtful blob (color_marker_tracker.cc).
+// before it or on a doubtful blob (color_marker_tracker.cc), a tag found by its look with no
+// clear lead (tag_marker_tracker.cc).
 inline constexpr double kNotConfident = 0.49;
 
 // Distance between two OpenCV hues on their 0-180 circle.

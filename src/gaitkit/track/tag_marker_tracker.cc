@@ -7,6 +7,7 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
+#include "gaitkit/detect/color_blob_detector.h"
 #include "gaitkit/detect/tag_detection.h"
 #include "gaitkit/util/error.h"
 
@@ -25,10 +26,9 @@ void TagTrackerOptions::Check() const {
                  "tag tracker: the decision margins must be >= 0 (and full_margin > 0)");
   blurred.Check();
   gaitkit::Check(blurred_coast_frames >= 0 && blurred_confident_lead >= 0 &&
-                     blurred_confidence >= 0 && blurred_confidence <= 1 &&
-                     blurred_doubtful_confidence >= 0 && blurred_doubtful_confidence <= 1,
-                 "tag tracker: blurred_coast_frames and the lead must be >= 0, the "
-                 "confidences in [0, 1]");
+                     blurred_confidence >= 0 && blurred_confidence <= 1,
+                 "tag tracker: blurred_coast_frames and the lead must be >= 0, "
+                 "blurred_confidence in [0, 1]");
 }
 
 // Half resolution for the quads (edges refined on the full image) when every tag is at least
@@ -76,6 +76,14 @@ TagMarkerTracker::TagMarkerTracker(std::vector<MarkerSpec> markers, const DhChai
     const AprilTagBits bits = AprilTagCells(tag.family, tag.id);
     border_ratio_.push_back(double(bits.total_width) / bits.width_at_border);
     patterns_.push_back(DrawTagPattern(bits));
+  }
+
+  // Each tag's rivals for FindByLook: the other tags of its family (the same cell grid).
+  rivals_.resize(markers_.size());
+  for (std::size_t i = 0; i < markers_.size(); ++i) {
+    for (std::size_t j = 0; j < markers_.size(); ++j) {
+      if (j != i && detector_of_[j] == detector_of_[i]) rivals_[i].push_back(&patterns_[j]);
+    }
   }
 
   // Rigid pairs: tag b's frame hangs off tag a's frame through fixed rows only (frame 0, the
@@ -372,11 +380,9 @@ void TagMarkerTracker::FindByLook(const cv::Mat& bgr, const SearchPlan& plan,
     std::array<Eigen::Vector2d, 4> outline;
     for (int k = 0; k < 4; ++k)
       outline[k] = *st.last + *st.velocity + turn * (st.corners_px[k] - *st.last);
-    std::vector<const TagPattern*> rivals;
-    for (int j = 0; j < n; ++j)
-      if (j != i) rivals.push_back(&patterns_[j]);
-    const std::optional<BlurredTagMatch> m = MatchBlurredTag(
-        whole_grey_, patterns_[i], outline, *st.velocity, plan.gate[i], rivals, options_.blurred);
+    const std::optional<BlurredTagMatch> m = MatchBlurredTag(whole_grey_, patterns_[i], outline,
+                                                             *st.velocity, plan.gate[i],
+                                                             rivals_[i], options_.blurred);
     if (!m) continue;
     AprilTagDetection d;
     d.id = markers_[i].tag->id;
@@ -409,14 +415,11 @@ std::vector<TrackedTag> TagMarkerTracker::Update(
     t.decoded = !look_lead[i];
     if (t.decoded) {
       t.confidence = std::min(1.0, d.decision_margin / options_.full_margin) / (1 << d.hamming);
+      st.since_decode = 0;
     } else {
       t.confidence = *look_lead[i] >= options_.blurred_confident_lead
                          ? options_.blurred_confidence
-                         : options_.blurred_doubtful_confidence;
-    }
-    if (t.decoded) {
-      st.since_decode = 0;
-    } else {
+                         : kNotConfident;
       ++stats_.found_by_look;
     }
     // The step from the last sighting, spread over the frames in between when only a couple

@@ -60,14 +60,12 @@ struct TagTrackerOptions {
   BlurredTagOptions blurred;
   int blurred_coast_frames = 12;    // at most this many frames after the tag's last decode
   // A look's confidence: `blurred_confidence` when it leads the runner-up place by
-  // blurred_confident_lead or more, else `blurred_doubtful_confidence` (reported, not
-  // confident). Measured on 12 robot scenes the suite does not run (generate_scenes.py
+  // blurred_confident_lead or more, else kNotConfident (reported, not confident). Measured on 12 robot scenes the suite does not run (generate_scenes.py
   // --robot, seeds 5 and 9): of 537 looks leading by 0.2 or more, 99.3 % within 2 px of the
   // truth and none beyond 3 px (2.7 px at most); of the 23 leading by 0.1-0.2, 3 beyond 3 px
   // (up to 32 px). On the suite's own six: 214, all within 1 px.
   double blurred_confident_lead = 0.2;
   double blurred_confidence = 0.9;
-  double blurred_doubtful_confidence = 0.49;
   void Check() const;
 };
 
@@ -172,6 +170,7 @@ class TagMarkerTracker {
   std::vector<int> detector_of_;                              // per marker
   std::vector<double> border_ratio_;  // per marker: white-border square ÷ black square
   std::vector<TagPattern> patterns_;  // per marker: its drawn cells, for FindByLook
+  std::vector<std::vector<const TagPattern*>> rivals_;  // per marker: its family's others
   std::vector<Link> links_;
   std::vector<State> states_;
   int frame_ = 0;
