@@ -131,6 +131,57 @@ TEST(ColorMarkerTrackerTest, BlobAnUnplacedMarkerCouldClaimIsNotConfident) {
   }
 }
 
+// A dot's colour fringe (H.264 rings a saturated dot in the opposite hue, a chroma sample past
+// its rim) is not taken for a marker just found (seed-3 scene 8: a hidden far hip placed on the
+// ring under a blue foot, 185 px from the hip). An orange patch 11 px below a blue dot's centre
+// (beyond the 10 px diameter, within it and 2 px) is left unplaced in every frame; the same
+// patch 40 px away, beside nothing, is the hip's.
+TEST(ColorMarkerTrackerTest, FringeBesideADotIsNotTakenForAnotherMarker) {
+  const auto frame = [](const cv::Point2d& foot, double patch_dy) {
+    cv::Mat bgr = Frame({{foot, 120}});
+    cv::Mat hsv;
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    const cv::Point centre(static_cast<int>(foot.x * 16), static_cast<int>((foot.y + patch_dy) * 16));
+    cv::ellipse(hsv, centre, cv::Size(4 * 16, 2 * 16), 0, 0, 360, cv::Scalar(15, 200, 220),
+                cv::FILLED, cv::LINE_8, 4);
+    cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+    return bgr;
+  };
+  ColorMarkerTracker tracker = Tracker({Dot("foot", "left", 120), Dot("hip", "right", 15)});
+  for (int f = 0; f < 3; ++f) {
+    const std::vector<TrackedMarker> out = tracker.Track(frame({100.0 + 2 * f, 100}, 11));
+    ASSERT_TRUE(out[0].visible) << "frame " << f;
+    EXPECT_NEAR(out[0].pixel.x(), 100.0 + 2 * f, 0.5) << "frame " << f;
+    EXPECT_FALSE(out[1].visible) << "frame " << f << ": the hip on the fringe at "
+                                 << out[1].pixel.transpose();
+  }
+  ColorMarkerTracker apart = Tracker({Dot("foot", "left", 120), Dot("hip", "right", 15)});
+  const std::vector<TrackedMarker> out = apart.Track(frame({100, 100}, 40));
+  ASSERT_TRUE(out[1].visible);
+  EXPECT_NEAR(out[1].pixel.y(), 140, 1.0);
+}
+
+// A blob nearer another marker's colour than its own is that marker's only when that marker
+// is not placed elsewhere: small dots after H.264 blend with what lies around them (seed-3
+// scene 8: a magenta foot on a brown floor at hue 174, its gate 170, the red hip's 175). With
+// the hip's dot 150 px away, the foot's dot of hue 174 is the foot's.
+TEST(ColorMarkerTrackerTest, BlobNearerAnotherColourIsKeptWhenThatMarkerIsElsewhere) {
+  MarkerSpec hip = Dot("hip", "left", 175, 7), foot = Dot("foot", "right", 170, 6);
+  ColorTrackerOptions options;
+  options.px_per_m = kPxPerM;
+  options.fps = 60;
+  ColorMarkerTracker tracker({hip, foot},
+                             std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
+                             options, {0.0, 165.0});
+  for (int f = 0; f < 3; ++f) {
+    const std::vector<TrackedMarker> out =
+        tracker.Track(Frame({{{100.0 + 2 * f, 60}, 176}, {{200.0 + 2 * f, 180}, 174}}));
+    ASSERT_TRUE(out[0].visible) << "frame " << f;
+    ASSERT_TRUE(out[1].visible) << "frame " << f;
+    EXPECT_NEAR((out[1].pixel - Eigen::Vector2d(200.0 + 2 * f, 180)).norm(), 0, 0.5);
+  }
+}
+
 // A 320x240 grey frame with one dot of hue 120 smeared along x over `smear_px` (a 10 px
 // wide stroke with round ends, as a dot swept by the exposure), centred at `centre`.
 cv::Mat Smear(const cv::Point2d& centre, double smear_px) {

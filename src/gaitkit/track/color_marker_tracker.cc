@@ -230,7 +230,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
         // Colours assigned jointly: a blob whose hue lies nearer another marker's colour is
         // that marker's (or a blend at its rim), not this one's (seed-99 scene 9: a hidden
         // red ankle followed a magenta foot's blob 130 px off for eight frames).
-        if (NearerOtherColour(i, b)) continue;
+        if (NearerOtherColour(i, b, out)) continue;
         // One pelvis: the other leg's hip, placed this frame or else seen in the last one (on
         // top of the link checks above, never instead of them).
         if (const int j = pelvis_partner_[i]; j >= 0) {
@@ -359,13 +359,30 @@ void ColorMarkerTracker::ClaimableByMissing(const std::vector<double>& placed_hu
   }
 }
 
-bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob) const {
+// A marker whose own blob lies elsewhere does not claim this one, however near its colour: on
+// a small dot after H.264 the colour blends with what lies around it (seed-3 scene 8, CRF 29:
+// a magenta foot on a brown floor at hue 174, nearer the red hip's 175 on the grey body than
+// its own 170), and a far foot standing in plain view was refused for 30 frames while the hip
+// was placed 150 px above it.
+bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob,
+                                           const std::vector<TrackedMarker>& out) const {
   auto distance = [&](std::size_t k) { return HueDistance(blob.mean_hue, markers_[k].color->hue); };
   const double own = distance(i);
   for (std::size_t k = 0; k < markers_.size(); ++k) {
-    if (k != i && distance(k) < own) return true;
+    if (k != i && distance(k) < own && !PlacedElsewhere(k, i, blob.centre_px, out)) return true;
   }
   return false;
+}
+
+// Marker k is placed this frame (before marker i) further than a fringe's reach from `at`, or
+// was seen in the last frame (it comes after i) further than one maximal step and that reach.
+bool ColorMarkerTracker::PlacedElsewhere(std::size_t k, std::size_t i, const Eigen::Vector2d& at,
+                                         const std::vector<TrackedMarker>& out) const {
+  const double reach_px = FringeReachPx();
+  if (k < i) return out[k].visible && (out[k].pixel - at).norm() > reach_px;
+  const State& st = states_[k];
+  const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
+  return st.last && st.missed == 0 && (*st.last - at).norm() > max_step_px + reach_px;
 }
 
 // Marker k is reported not visible this frame after all, and the state it moved to is undone
@@ -401,18 +418,25 @@ void ColorMarkerTracker::ResolveLinkConflicts(std::vector<TrackedMarker>* out) {
 
 // Joint assignment (issue 12: no confident wrong point): two markers placed on one blob (their
 // centres within a marker diameter) cannot both be right. A colour fringe of one marker can
-// pass another's gate where two hues blend (H.264 halves the chroma resolution), and a marker
+// pass another's gate where two hues blend, or ring beside it: H.264 halves the chroma
+// resolution, so a fringe reaches a chroma sample (2 px) further (seed-3 scene 8, CRF 29: an
+// orange ring under a 5.8 px blue foot dot, 5.9 px from its centre, taken up by the hidden far
+// hip at confidence 0.54, 185 px from the hip). So a marker just found, with no motion to
+// agree with, is not placed within a diameter and 2 px of another; two markers both followed
+// by their motion are told apart down to a diameter (the near and far leg crossing). A marker
 // hidden for long (the far hip behind the body) is looked for in the whole frame, where such
 // a fringe may be the only candidate. The marker that followed its own motion prediction
 // keeps the blob; with both or neither predicted, the more confident keeps it. The other is
 // reported not visible, and the state it moved to is undone (it counts as missed).
 void ColorMarkerTracker::ResolveSharedBlobs(std::vector<TrackedMarker>* out,
                                             const std::vector<bool>& predicted) {
-  const double too_close = std::max(2.0, diameter_px_);
+  const double too_close = std::max(2.0, diameter_px_), fringe_reach = FringeReachPx();
   for (std::size_t i = 0; i < out->size(); ++i) {
     for (std::size_t j = i + 1; j < out->size(); ++j) {
       TrackedMarker &a = (*out)[i], &b = (*out)[j];
-      if (!a.visible || !b.visible || (a.pixel - b.pixel).norm() >= too_close) continue;
+      if (!a.visible || !b.visible) continue;
+      const double d = (a.pixel - b.pixel).norm();
+      if (d >= fringe_reach || (d >= too_close && predicted[i] && predicted[j])) continue;
       bool drop_a = predicted[i] == predicted[j] ? a.confidence < b.confidence : !predicted[i];
       const std::size_t k = drop_a ? i : j;
       Unplace(k, out);

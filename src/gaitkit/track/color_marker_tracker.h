@@ -95,8 +95,15 @@ class ColorMarkerTracker {
   cv::Mat hsv_;
 
   void PelvisPartners();
-  // The blob's mean hue lies nearer another marker's colour than marker i's.
-  bool NearerOtherColour(std::size_t i, const ColorBlob& blob) const;
+  // The blob's mean hue lies nearer the colour of another marker than marker i's, and that
+  // marker is not placed elsewhere (`out`: this frame's placements so far).
+  bool NearerOtherColour(std::size_t i, const ColorBlob& blob,
+                         const std::vector<TrackedMarker>& out) const;
+  bool PlacedElsewhere(std::size_t k, std::size_t i, const Eigen::Vector2d& at,
+                       const std::vector<TrackedMarker>& out) const;
+  // How far from a dot's centre its colour fringe can reach: a diameter, and one chroma
+  // sample of H.264's 4:2:0 (2 px).
+  double FringeReachPx() const { return std::max(2.0, diameter_px_) + 2.0; }
   // The blob is longer than marker i's step since the last frame allows a smear to be.
   bool LongerThanItsMotion(std::size_t i, const ColorBlob& blob) const;
   // The subject file gives markers i and k (nearly) one colour: position tells them apart.
