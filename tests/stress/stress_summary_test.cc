@@ -62,9 +62,11 @@ TEST(StressSummary, TableAndConfidenceCalibration) {
               100 * given_share, wholly);
   // Known shortfalls of the calibration (issue 12, part 2 only partly done): the bounds guarded.
   constexpr double kConfidentWithinTarget = 0.99, kConfidentWithinGuard = 0.99;
-  // 93.4 % of the wholly visible markers get >= 0.5 on the suite (96.5 % on the seed-99
-  // calibration scenes; 83 % before h26's size-scaled completeness): the guard is 0.9.
-  constexpr double kGivenTarget = 0.95, kGivenGuard = 0.9;
+  // 95.03 % of the wholly visible markers get >= 0.5 on the suite since each marker's expected
+  // size is learned from its own clean blobs (94.26 % before: the far leg's smaller dots were
+  // taken for cut ones; 83 % before h26's size-scaled completeness). The guard sits just under
+  // it, so that a build's rounding of a few points does not fail it but a return does.
+  constexpr double kGivenTarget = 0.95, kGivenGuard = 0.945;
   if (confident_share < kConfidentWithinTarget)
     std::printf("KNOWN SHORTFALL (issue 12): all confident_within_2px = %.4f (target 0.99)\n",
                 confident_share);

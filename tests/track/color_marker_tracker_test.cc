@@ -182,6 +182,38 @@ TEST(ColorMarkerTrackerTest, BlobNearerAnotherColourIsKeptWhenThatMarkerIsElsewh
   }
 }
 
+// A marker whose dot is consistently smaller than the scale says (the far leg, or a dot seen
+// obliquely) is not taken for a cut one once its own clean blobs show its size: a 7.4 px dot
+// where the scale expects 10 px (0.55 of the area) starts with confidence 0 and, once ten of
+// its point-symmetric blobs are in, is confident; the same dot half hidden afterwards is not.
+TEST(ColorMarkerTrackerTest, DotSmallerThanTheScaleIsLearnedNotTakenForCut) {
+  const auto dot = [](const cv::Point2d& centre, bool half_hidden) {
+    cv::Mat hsv(240, 320, CV_8UC3, cv::Scalar(0, 0, 110));
+    cv::circle(hsv, cv::Point(static_cast<int>(centre.x * 16), static_cast<int>(centre.y * 16)),
+               static_cast<int>(3.7 * 16), cv::Scalar(120, 220, 220), cv::FILLED, cv::LINE_8, 4);
+    if (half_hidden)
+      cv::rectangle(hsv, cv::Rect(static_cast<int>(centre.x), 0, 320, 240),
+                    cv::Scalar(0, 0, 110), cv::FILLED);
+    cv::Mat bgr;
+    cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+    return bgr;
+  };
+  ColorMarkerTracker tracker = Tracker({Dot("foot", "left", 120)});
+  std::vector<TrackedMarker> out;
+  for (int f = 0; f < 20; ++f) {
+    out = tracker.Track(dot({100.0 + 2 * f, 120}, false));
+    ASSERT_TRUE(out[0].visible) << "frame " << f;
+    EXPECT_NEAR(out[0].pixel.x(), 100.0 + 2 * f, 0.3) << "frame " << f;
+    if (f == 2) {
+      EXPECT_LT(out[0].confidence, 0.5) << "the scale's disc is 10 px";
+    }
+  }
+  EXPECT_GE(out[0].confidence, 0.9) << "after 20 frames of a whole 7.4 px dot";
+  out = tracker.Track(dot({140, 120}, true));
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_LT(out[0].confidence, 0.5) << "half of it hidden, centroid at " << out[0].pixel.x();
+}
+
 // A 320x240 grey frame with one dot of hue 120 smeared along x over `smear_px` (a 10 px
 // wide stroke with round ends, as a dot swept by the exposure), centred at `centre`.
 cv::Mat Smear(const cv::Point2d& centre, double smear_px) {

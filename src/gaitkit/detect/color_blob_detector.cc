@@ -230,6 +230,7 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
                                    ? 2 * std::sqrt(options.expected_area_px / std::numbers::pi)
                                    : kUnknownDiameterPx;
     const double asymmetry_whole = kAsymmetryWholeBase + kAsymmetryWholePx / diameter_px;
+    blob.point_symmetric = blob.asymmetry <= asymmetry_whole;
     double completeness =
         Credit(blob.asymmetry, asymmetry_whole + kAsymmetryGap, asymmetry_whole);
     if (options.expected_area_px > 0) {

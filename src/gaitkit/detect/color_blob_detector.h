@@ -39,6 +39,9 @@ struct ColorBlob {
   double mean_hue = 0;         // their circular mean hue (OpenCV's 0-180)
   double minor_ratio = 0;  // minor_sd_px ÷ that of a whole disc of the expected area (0: unknown)
   double asymmetry = 0;    // share of the colour not matched by its point reflection
+  // Its asymmetry is no more than a whole dot of the expected size shows: uncut, however
+  // large (a dot seen obliquely or further away is smaller, and still centred).
+  bool point_symmetric = false;
   // 0-1, from minor_ratio and asymmetry: 1 for a whole (or motion-blurred) dot, falling to 0
   // for one cut to about half by an occluder, whose centroid is then off; 0 for a blob that
   // reaches the image's border (whose confidence then stays under 0.5).

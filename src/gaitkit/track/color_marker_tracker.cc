@@ -1,5 +1,6 @@
 #include "gaitkit/track/color_marker_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -17,6 +18,9 @@ void ColorTrackerOptions::Check() const {
 namespace {
 // Dots narrower than this (px) are thresholded without the opening (see the constructor).
 constexpr double kNoOpeningBelowPx = 6;
+// A marker's expected size from its own clean blobs (ExpectedAreaPx): the last this many, and
+// no fewer than this many before they count.
+constexpr int kSizeSamples = 31, kMinSizeSamples = 10;
 }  // namespace
 
 ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
@@ -137,6 +141,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   std::vector<TrackedMarker> out(markers_.size());
   std::vector<bool> predicted(markers_.size(), false);  // placed near its own prediction
   std::vector<double> placed_hue(markers_.size(), 0.0);  // the mean hue of its blob
+  std::vector<double> clean_mass_ratio(markers_.size(), -1.0);  // of a clean blob placed
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     State& st = states_[i];
     // Constant-velocity prediction; its uncertainty grows with the speed (a swinging foot
@@ -214,7 +219,9 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
         if ((st.missed + 1) % kLostSearchEveryFrames != 0) break;
       }
       convert(roi);
-      blobs = DetectColorBlobs(hsv_, *markers_[i].color, blob_options_, roi);
+      ColorBlobOptions blob_options = blob_options_;
+      blob_options.expected_area_px = ExpectedAreaPx(i);
+      blobs = DetectColorBlobs(hsv_, *markers_[i].color, blob_options, roi);
       double best_score = 1e18;
       std::vector<std::pair<double, const ColorBlob*>> passed;
       for (const ColorBlob& b : blobs) {
@@ -274,6 +281,8 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       if (st.found_streak == 1) st.first_confidence = own;
       out[i] = {true, best->centre_px, confidence};
       placed_hue[i] = best->mean_hue;
+      if (best->point_symmetric && prediction && st.found_streak >= 3)
+        clean_mass_ratio[i] = best->colour_mass_px / blob_options_.expected_area_px;
       predicted[i] = prediction.has_value();
       st.before_last = st.missed == 0 ? st.last : std::nullopt;
       st.last = best->centre_px;
@@ -285,6 +294,12 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   ResolveSharedBlobs(&out, predicted);
   ResolveLinkConflicts(&out);
   ClaimableByMissing(placed_hue, &out);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!out[i].visible || clean_mass_ratio[i] < 0) continue;
+    std::deque<double>& samples = states_[i].clean_mass_ratio;
+    samples.push_back(clean_mass_ratio[i]);
+    if (static_cast<int>(samples.size()) > kSizeSamples) samples.pop_front();
+  }
   // A first detection followed by a confident second one (the motion then agrees) gets its
   // own confidence back in hindsight: TrackVideo rewrites the previous frame's row.
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -309,6 +324,25 @@ bool ColorMarkerTracker::LongerThanItsMotion(std::size_t i, const ColorBlob& blo
   const double length_px = std::sqrt(
       12 * std::max(0.0, blob.major_sd_px * blob.major_sd_px - blob.minor_sd_px * blob.minor_sd_px));
   return length_px > step_px + 1.5 * diameter_px_;
+}
+
+// A dot seen obliquely, or on the far leg (further from the camera than the walking plane the
+// scale is for), covers less than the scale's disc: the committed seed-12 stress_05's far
+// ankle and foot (13.7 px dots) showed 0.6 of its colour mass and 0.73 of its width in every
+// frame, point-symmetric and within 0.2 px of their centres, and were all given confidence 0
+// as if cut by an occluder (125 wholly visible points). So a marker whose clean blobs (point-
+// symmetric, followed by its motion for 3 frames or more) have been lighter is expected that
+// size: the median of the last kSizeSamples, once kMinSizeSamples are in, from 0.4 of the
+// scale's area up; within 0.9 of it the scale's area stands. A cut dot stays lighter than its
+// own marker's clean ones, and lopsided, so it is still found incomplete.
+double ColorMarkerTracker::ExpectedAreaPx(std::size_t i) const {
+  const std::deque<double>& samples = states_[i].clean_mass_ratio;
+  const double nominal = blob_options_.expected_area_px;
+  if (static_cast<int>(samples.size()) < kMinSizeSamples) return nominal;
+  std::vector<double> sorted(samples.begin(), samples.end());
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  return median >= 0.9 ? nominal : nominal * std::max(0.4, median);
 }
 
 bool ColorMarkerTracker::OneNominalColour(std::size_t i, std::size_t k) const {

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <deque>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -77,6 +78,9 @@ class ColorMarkerTracker {
     int missed = 0;
     int found_streak = 0;  // frames found in a row, this one included
     double first_confidence = 0;  // the streak's first detection's own confidence
+    // Colour mass ÷ a whole dot's expected area, of its last kSizeSamples clean blobs
+    // (ExpectedAreaPx).
+    std::deque<double> clean_mass_ratio;
   };
 
   std::vector<MarkerSpec> markers_;
@@ -95,6 +99,9 @@ class ColorMarkerTracker {
   cv::Mat hsv_;
 
   void PelvisPartners();
+  // The area marker i's whole dot covers in this video: the scale's, or less when its clean
+  // blobs have been consistently lighter (ExpectedAreaPx in the .cc).
+  double ExpectedAreaPx(std::size_t i) const;
   // The blob's mean hue lies nearer the colour of another marker than marker i's, and that
   // marker is not placed elsewhere (`out`: this frame's placements so far).
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob,
