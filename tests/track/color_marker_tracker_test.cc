@@ -206,9 +206,12 @@ TEST(ColorMarkerTrackerTest, DotSmallerThanTheScaleIsLearnedNotTakenForCut) {
     EXPECT_NEAR(out[0].pixel.x(), 100.0 + 2 * f, 0.3) << "frame " << f;
     if (f == 2) {
       EXPECT_LT(out[0].confidence, 0.5) << "the scale's disc is 10 px";
+      EXPECT_EQ(tracker.ExpectedAreaShare(0), 1.0);
     }
   }
   EXPECT_GE(out[0].confidence, 0.9) << "after 20 frames of a whole 7.4 px dot";
+  // (7.4 / 10)² = 0.55 of the disc; the colour mass counts the anti-aliased rim in part.
+  EXPECT_NEAR(tracker.ExpectedAreaShare(0), 0.55, 0.08);
   out = tracker.Track(dot({140, 120}, true));
   ASSERT_TRUE(out[0].visible);
   EXPECT_LT(out[0].confidence, 0.5) << "half of it hidden, centroid at " << out[0].pixel.x();

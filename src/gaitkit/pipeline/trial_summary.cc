@@ -159,6 +159,7 @@ nlohmann::json TrackJson(const std::filesystem::path& video, const TrackReport& 
                      {"nominal", ColourRuleJson(g.nominal)},
                      {"used", ColourRuleJson(g.used)},
                      {"learned", g.learned},
+                     {"size_share", g.size_share},
                      {"frames", g.frames},
                      {"background_share", g.background_share},
                      {"matches_background", g.matches_background}});

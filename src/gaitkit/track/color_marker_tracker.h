@@ -71,6 +71,11 @@ class ColorMarkerTracker {
   // Per marker: frames it was left not visible because another marker claimed the same blob
   // (ResolveSharedBlobs) or a neighbour on its segment contradicted it (ResolveLinkConflicts).
   const std::vector<int>& SharedBlobFrames() const { return shared_blob_frames_; }
+  // Per marker: the area its whole dot is now expected to cover ÷ the scale's disc (1, or
+  // less once its clean blobs have shown it smaller: ExpectedAreaPx).
+  double ExpectedAreaShare(std::size_t i) const {
+    return ExpectedAreaPx(i) / blob_options_.expected_area_px;
+  }
 
  private:
   struct State {
@@ -106,6 +111,7 @@ class ColorMarkerTracker {
   // marker is not placed elsewhere (`out`: this frame's placements so far).
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob,
                          const std::vector<TrackedMarker>& out) const;
+  // Marker k's own blob lies away from `at` (placed this frame, or seen in the last one).
   bool PlacedElsewhere(std::size_t k, std::size_t i, const Eigen::Vector2d& at,
                        const std::vector<TrackedMarker>& out) const;
   // How far from a dot's centre its colour fringe can reach: a diameter, and one chroma

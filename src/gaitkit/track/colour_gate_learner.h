@@ -43,6 +43,10 @@ struct LearnedColourGate {
   std::string marker;
   ColorRule nominal;  // from the subject file
   ColorRule used;     // what the tracker uses
+  // The area the tracker expected the marker's whole dot to cover by the end of the video, ÷
+  // the scale's disc: 1, or less when its clean blobs showed it smaller (the far leg, a dot
+  // seen obliquely; ColorMarkerTracker::ExpectedAreaShare). Set by TrackVideo.
+  double size_share = 1;
   bool learned = false;   // `used` comes from this video's frames (else nominal, maybe shifted)
   int frames = 0;         // learning frames where its colour was found without ambiguity
   int frames_examined = 0;

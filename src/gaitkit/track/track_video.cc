@@ -313,6 +313,10 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
   // equally, color_marker_tracker.h): many say a similar colour sits near it (background, or
   // another marker of the same colour).
   if (colour_tracker) {
+    for (std::size_t k = 0; k < colour_markers.size(); ++k) {
+      for (LearnedColourGate& g : report->colour_gates)
+        if (g.marker == colour_markers[k].name) g.size_share = colour_tracker->ExpectedAreaShare(k);
+    }
     const std::vector<int>& ambiguous = colour_tracker->AmbiguousFrames();
     for (std::size_t k = 0; k < ambiguous.size(); ++k) {
       const double share = static_cast<double>(ambiguous[k]) / report->frames_read;
