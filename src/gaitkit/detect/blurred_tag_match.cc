@@ -286,8 +286,13 @@ std::optional<BlurredTagMatch> MatchBlurredTag(const cv::Mat& grey, const TagPat
   // The runner-up: the best version's score at any place of the search further than a third
   // of the tag's edge from the match. Two places that both look like the tag (the other leg's
   // tag under the smear, a joint's dark ball next to it) make the frame ambiguous.
-  const std::optional<Scores> spread = score(cells, best_turn, best_smear, {0, 0}, search);
-  if (!spread) return std::nullopt;
+  // (The coarse search's map when the best version is the one it scored.)
+  std::optional<Scores> other_version;
+  if (best_turn != 0 || best_smear != mid_share * step) {
+    other_version = score(cells, best_turn, best_smear, {0, 0}, search);
+    if (!other_version) return std::nullopt;
+  }
+  const Scores* spread = other_version ? &*other_version : &*coarse;
   const Eigen::Vector2d best_moved = best->centre_px - centre;
   const double apart = TagEdgePx(as_detection) / 3;
   double runner_up = -1;

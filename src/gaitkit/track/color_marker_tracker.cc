@@ -56,8 +56,8 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
   // A dot smeared by the exposure covers up to its diameter times the smear more: the smear
   // is at most one maximal step between frames (the shutter is open at most a frame), so a
   // fast foot at a low frame rate with a long exposure (issue 12: 30-45 px a frame) is kept.
-  const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
-  blob_options_.max_area_px = 4 * area + diameter_px * max_step_px;
+  max_step_px_ = options_.max_speed_m_s / options_.fps * options_.px_per_m;
+  blob_options_.max_area_px = 4 * area + diameter_px * max_step_px_;
   blob_options_.min_circularity = 0.35;
   // A dot under 6 px across thresholds to a blob 2-4 px wide (H.264 halves the chroma), which
   // the 3 × 3 opening erases: on the 4.5-4.9 px dots of the seed-12 scenes it removed 5-12 % of
@@ -141,7 +141,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   std::vector<TrackedMarker> out(markers_.size());
   std::vector<bool> predicted(markers_.size(), false);  // placed near its own prediction
   std::vector<double> placed_hue(markers_.size(), 0.0);  // the mean hue of its blob
-  std::vector<double> clean_mass_ratio(markers_.size(), -1.0);  // of a clean blob placed
+  std::vector<double> clean_mass_now(markers_.size(), -1.0);  // of a clean blob placed
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     State& st = states_[i];
     // Constant-velocity prediction; its uncertainty grows with the speed (a swinging foot
@@ -154,7 +154,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       gate += velocity.norm();
     } else if (st.last && st.missed <= 2) {
       prediction = *st.last;
-      gate += options_.max_speed_m_s / options_.fps * options_.px_per_m * (st.missed + 1);
+      gate += max_step_px_ * (st.missed + 1);
     }
     // First the window around the prediction; when nothing fits there (a foot leaving the
     // ground accelerates by tens of pixels a frame), a wider search accepting anything within
@@ -166,7 +166,6 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     // A neighbour placed this frame, or else one seen in the previous frame (then the disc
     // also allows for one maximal step).
     std::optional<cv::Rect> neighbour_roi;
-    const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
     // Where marker j is known to be: placed this frame, or else seen in the last one (then
     // within one maximal step of there, the slack).
     struct Known {
@@ -176,7 +175,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     auto known = [&](std::size_t j) -> std::optional<Known> {
       if (j < i && out[j].visible) return Known{out[j].pixel, 0.0};
       if (j > i && states_[j].last && states_[j].missed == 0)
-        return Known{*states_[j].last, max_step_px};
+        return Known{*states_[j].last, max_step_px_};
       return std::nullopt;
     };
     // The square around marker j holding every point within `reach_px` of it.
@@ -209,7 +208,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
                        2 * w, 2 * w);
       } else if (prediction) {
         gate = std::max(
-            gate, options_.max_speed_m_s / options_.fps * options_.px_per_m * (st.missed + 1));
+            gate, max_step_px_ * (st.missed + 1));
         if (neighbour_roi) roi = *neighbour_roi;
       } else if (attempt == 1) {
         break;  // already searched
@@ -282,7 +281,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       out[i] = {true, best->centre_px, confidence};
       placed_hue[i] = best->mean_hue;
       if (best->point_symmetric && prediction && st.found_streak >= 3)
-        clean_mass_ratio[i] = best->colour_mass_px / blob_options_.expected_area_px;
+        clean_mass_now[i] = best->colour_mass_px / blob_options_.expected_area_px;
       predicted[i] = prediction.has_value();
       st.before_last = st.missed == 0 ? st.last : std::nullopt;
       st.last = best->centre_px;
@@ -295,10 +294,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   ResolveLinkConflicts(&out);
   ClaimableByMissing(placed_hue, &out);
   for (std::size_t i = 0; i < out.size(); ++i) {
-    if (!out[i].visible || clean_mass_ratio[i] < 0) continue;
-    std::deque<double>& samples = states_[i].clean_mass_ratio;
-    samples.push_back(clean_mass_ratio[i]);
-    if (static_cast<int>(samples.size()) > kSizeSamples) samples.pop_front();
+    if (out[i].visible && clean_mass_now[i] >= 0) AddSizeSample(&states_[i], clean_mass_now[i]);
   }
   // A first detection followed by a confident second one (the motion then agrees) gets its
   // own confidence back in hindsight: TrackVideo rewrites the previous frame's row.
@@ -335,14 +331,21 @@ bool ColorMarkerTracker::LongerThanItsMotion(std::size_t i, const ColorBlob& blo
 // size: the median of the last kSizeSamples, once kMinSizeSamples are in, from 0.4 of the
 // scale's area up; within 0.9 of it the scale's area stands. A cut dot stays lighter than its
 // own marker's clean ones, and lopsided, so it is still found incomplete.
-double ColorMarkerTracker::ExpectedAreaPx(std::size_t i) const {
-  const std::deque<double>& samples = states_[i].clean_mass_ratio;
-  const double nominal = blob_options_.expected_area_px;
-  if (static_cast<int>(samples.size()) < kMinSizeSamples) return nominal;
+void ColorMarkerTracker::AddSizeSample(State* st, double mass_ratio) {
+  std::deque<double>& samples = st->clean_mass_ratio;
+  samples.push_back(mass_ratio);
+  if (static_cast<int>(samples.size()) > kSizeSamples) samples.pop_front();
+  if (static_cast<int>(samples.size()) < kMinSizeSamples) return;
   std::vector<double> sorted(samples.begin(), samples.end());
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
-  return median >= 0.9 ? nominal : nominal * std::max(0.4, median);
+  st->expected_area_share = median >= 0.9 ? 1.0 : std::max(0.4, median);
+}
+
+double ColorMarkerTracker::ExpectedAreaPx(std::size_t i) const {
+  const double nominal = blob_options_.expected_area_px;
+  const double share = states_[i].expected_area_share;
+  return share == 1.0 ? nominal : nominal * share;
 }
 
 bool ColorMarkerTracker::OneNominalColour(std::size_t i, std::size_t k) const {
@@ -415,8 +418,7 @@ bool ColorMarkerTracker::PlacedElsewhere(std::size_t k, std::size_t i, const Eig
   const double reach_px = FringeReachPx();
   if (k < i) return out[k].visible && (out[k].pixel - at).norm() > reach_px;
   const State& st = states_[k];
-  const double max_step_px = options_.max_speed_m_s / options_.fps * options_.px_per_m;
-  return st.last && st.missed == 0 && (*st.last - at).norm() > max_step_px + reach_px;
+  return st.last && st.missed == 0 && (*st.last - at).norm() > max_step_px_ + reach_px;
 }
 
 // Marker k is reported not visible this frame after all, and the state it moved to is undone

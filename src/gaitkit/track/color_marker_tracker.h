@@ -73,9 +73,7 @@ class ColorMarkerTracker {
   const std::vector<int>& SharedBlobFrames() const { return shared_blob_frames_; }
   // Per marker: the area its whole dot is now expected to cover ÷ the scale's disc (1, or
   // less once its clean blobs have shown it smaller: ExpectedAreaPx).
-  double ExpectedAreaShare(std::size_t i) const {
-    return ExpectedAreaPx(i) / blob_options_.expected_area_px;
-  }
+  double ExpectedAreaShare(std::size_t i) const { return states_[i].expected_area_share; }
 
  private:
   struct State {
@@ -83,9 +81,10 @@ class ColorMarkerTracker {
     int missed = 0;
     int found_streak = 0;  // frames found in a row, this one included
     double first_confidence = 0;  // the streak's first detection's own confidence
-    // Colour mass ÷ a whole dot's expected area, of its last kSizeSamples clean blobs
-    // (ExpectedAreaPx).
+    // Colour mass ÷ the scale's disc, of its last kSizeSamples clean blobs, and the share of
+    // that disc its whole dot is expected to cover from them (ExpectedAreaPx).
     std::deque<double> clean_mass_ratio;
+    double expected_area_share = 1;
   };
 
   std::vector<MarkerSpec> markers_;
@@ -97,6 +96,7 @@ class ColorMarkerTracker {
   std::vector<int> ambiguous_frames_;
   std::vector<int> shared_blob_frames_;
   double diameter_px_ = 0;
+  double max_step_px_ = 0;  // the furthest a marker moves between frames (max_speed_m_s)
   // Per marker: the other leg's hip when this is a hip (one pelvis, see PelvisPartners), and
   // the furthest the two may lie apart in the image; -1 when it has none.
   std::vector<int> pelvis_partner_;
@@ -107,6 +107,8 @@ class ColorMarkerTracker {
   // The area marker i's whole dot covers in this video: the scale's, or less when its clean
   // blobs have been consistently lighter (ExpectedAreaPx in the .cc).
   double ExpectedAreaPx(std::size_t i) const;
+  // Adds a clean blob's colour mass ÷ the scale's disc and updates expected_area_share.
+  static void AddSizeSample(State* st, double mass_ratio);
   // The blob's mean hue lies nearer the colour of another marker than marker i's, and that
   // marker is not placed elsewhere (`out`: this frame's placements so far).
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob,
