@@ -64,9 +64,9 @@ TEST(StressSummary, TableAndConfidenceCalibration) {
   constexpr double kConfidentWithinTarget = 0.99, kConfidentWithinGuard = 0.99;
   // 95.03 % of the wholly visible markers get >= 0.5 on the suite since each marker's expected
   // size is learned from its own clean blobs (94.26 % before: the far leg's smaller dots were
-  // taken for cut ones; 83 % before h26's size-scaled completeness). The guard sits just under
-  // it, so that a build's rounding of a few points does not fail it but a return does.
-  constexpr double kGivenTarget = 0.95, kGivenGuard = 0.945;
+  // taken for cut ones; 83 % before h26's size-scaled completeness): the issue's 95 % is met
+  // and asserted (the plain and the sanitized build of a fresh clone both give 95.03 %).
+  constexpr double kGivenTarget = 0.95, kGivenGuard = kGivenTarget;
   if (confident_share < kConfidentWithinTarget)
     std::printf("KNOWN SHORTFALL (issue 12): all confident_within_2px = %.4f (target 0.99)\n",
                 confident_share);

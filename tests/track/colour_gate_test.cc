@@ -224,9 +224,9 @@ TEST(ColourGateTest, MatchingColoursStayAndAreReportedInTrackJson) {
     EXPECT_EQ(g.at("marker"), r.scene.subject.markers[i].name);
     EXPECT_EQ(g.at("nominal").at("hue").get<double>(), kRenderedHues[i]);
     EXPECT_FALSE(g.at("matches_background").get<bool>());
-    // The tracker's expected dot size ÷ the scale's disc (ColorMarkerTracker::ExpectedAreaShare).
-    EXPECT_GE(g.at("size_share").get<double>(), 0.4);
-    EXPECT_LE(g.at("size_share").get<double>(), 1.0);
+    // The tracker's expected dot size ÷ the scale's disc (ColorMarkerTracker::ExpectedAreaShare):
+    // these dots are drawn at the scale's size, so whole ones keep the disc.
+    EXPECT_EQ(g.at("size_share").get<double>(), 1.0);
     if (g.at("marker") == "hip_R") continue;
     EXPECT_LE(HueDistance(g.at("used").at("hue").get<double>(), decoded.at(g.at("marker"))), 1.5);
     EXPECT_TRUE(g.at("learned").get<bool>());
