@@ -108,7 +108,7 @@ TEST(RobustGaitTest, ImplausibleStridesAreKeptOut) {
   glitch.index = 3, glitch.stance_s = 0.013, glitch.swing_s = 0.427;
   strides.push_back(glitch);
   std::vector<std::string> warnings;
-  CheckStrides({"left", "right"}, 0.04, PlausibilityOptions{}, &strides, &kept_out, &warnings);
+  CheckStrides({"left", "right"}, 0.04, 0.005, PlausibilityOptions{}, &strides, &kept_out, &warnings);
   EXPECT_EQ(strides.size(), 6u);
   ASSERT_EQ(kept_out.size(), 2u);
   EXPECT_THAT(kept_out[0].status, HasSubstr("stance 0.013 s shorter than the minimum"));
@@ -193,7 +193,7 @@ TEST(RobustGaitTest, NoStrideOffByFivePercentWithoutWarning) {
       strides.push_back(s);
     }
     std::vector<std::string> warnings;
-    CheckStrides({"left"}, 0.04, PlausibilityOptions{}, &strides, &kept_out, &warnings);
+    CheckStrides({"left"}, 0.04, 0.005, PlausibilityOptions{}, &strides, &kept_out, &warnings);
     return std::make_pair(kept_out.size(), warnings);
   };
   auto [out1, w1] = run({0.182, 0.182, 0.182, 0.182, 0.182 * 1.06});
@@ -208,6 +208,36 @@ TEST(RobustGaitTest, NoStrideOffByFivePercentWithoutWarning) {
   // The flagged stride is named (index 6, the 6 % one), with how far off it is.
   EXPECT_THAT(w3[0], HasSubstr("stride 6 of leg 'left'"));
   EXPECT_THAT(w3[0], HasSubstr("differs from the trial's median by 6.0 %"));
+}
+
+// Three strides at 30 fps whose durations differ only by their events' frame timing (seed-3
+// scene 3: -2.2, +3.2 and -3.0 % off the truth, all 0.357 s): the MAD of three (2.7 ms) put
+// the longest 4 SDs out and kept it out of the means. Their durations' own sampling error
+// (two events each within a frame: 33 ms / √6 = 13.6 ms) is the least SD they can have: kept,
+// and flagged (5.5 % > 5 %). At 200 fps the same spread is a real one and is kept out, as is a
+// stride 20 % long at 30 fps.
+TEST(RobustGaitTest, StrideDurationsAreNotToldApartFinerThanTheFrames) {
+  auto run = [](std::vector<double> durations, double frame_s) {
+    std::vector<Stride> strides, kept_out;
+    for (std::size_t i = 0; i < durations.size(); ++i) {
+      Stride s;
+      s.index = static_cast<int>(i);
+      s.length_m = 0.1186, s.duration_s = durations[i], s.stance_s = 0.2, s.swing_s = durations[i] - 0.2;
+      strides.push_back(s);
+    }
+    std::vector<std::string> warnings;
+    CheckStrides({"left"}, 0.04, frame_s, PlausibilityOptions{}, &strides, &kept_out, &warnings);
+    return std::make_pair(kept_out.size(), warnings);
+  };
+  const std::vector<double> frame_jitter = {0.34877, 0.36799, 0.34603};
+  auto [kept_out_30, warnings_30] = run(frame_jitter, 1 / 30.0);
+  EXPECT_EQ(kept_out_30, 0u);
+  ASSERT_EQ(warnings_30.size(), 1u);
+  EXPECT_THAT(warnings_30[0], HasSubstr("stride 1 of leg 'left'"));
+  auto [kept_out_200, warnings_200] = run(frame_jitter, 1 / 200.0);
+  EXPECT_EQ(kept_out_200, 1u);
+  auto [kept_out_long, warnings_long] = run({0.357, 0.357 * 1.2, 0.357}, 1 / 30.0);
+  EXPECT_EQ(kept_out_long, 1u);
 }
 
 // Defect 6: a foot that pauses in mid-air (a robot at the top of its swing, or a bridged path

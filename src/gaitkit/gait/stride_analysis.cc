@@ -585,7 +585,7 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   for (const LegTrack& leg : input.legs) names.push_back(leg.name);
   CheckStridesAgainstBody(names, input.time_s, out.hip_m, out.hip_observed, input.right_to_left ? -1.0 : 1.0,
                           options.plausibility, &out.strides, &out.kept_out, &out.warnings);
-  CheckStrides(names, options.contact.min_phase_s, options.plausibility, &out.strides,
+  CheckStrides(names, options.contact.min_phase_s, clip.dt(), options.plausibility, &out.strides,
                &out.kept_out, &out.warnings);
   VelocityNotMeasuredWarnings(names, out.strides, &out.warnings);
   Steps(input, options, phases, clip, &out);

@@ -139,6 +139,7 @@ void VelocityNotMeasuredWarnings(const std::vector<std::string>& legs,
 }
 
 void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
+                  double frame_s,
                   const PlausibilityOptions& options, std::vector<Stride>* strides,
                   std::vector<Stride>* kept_out, std::vector<std::string>* warnings) {
   options.Check();
@@ -174,7 +175,8 @@ void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
   };
   if (possible.size() >= 3) {
     const double l0 = Median(length), d0 = Median(duration);
-    const double ls = RobustSigma(length), ds = RobustSigma(duration);
+    const double ls = RobustSigma(length),
+                 ds = std::max(RobustSigma(duration), frame_s / std::sqrt(6.0));
     for (Stride& s : possible) {
       const double el = std::abs(s.length_m - l0), ed = std::abs(s.duration_s - d0);
       const bool out_l = el > options.outlier_mad * ls && el > options.min_outlier_fraction * l0;

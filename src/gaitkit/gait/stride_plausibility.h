@@ -10,7 +10,11 @@
 //  - a stride whose length or duration lies more than `outlier_mad` robust SDs
 //    (1.4826 × MAD) from the pooled median, and also more than `min_outlier_fraction` of the
 //    median away, is kept out ("outlier"). The fraction stops a very regular walk (MAD near
-//    zero) from losing strides that differ by 1 %;
+//    zero) from losing strides that differ by 1 %; the durations' robust SD is at least their
+//    own sampling error, two events each known to within a frame (frame / √6), so at 30 fps
+//    three strides that differ by a third of a frame are not told apart by a MAD of one of
+//    them (seed-3 scene 3: durations -2.2, +3.2 and -3.0 % off the truth, a MAD of 2.7 ms,
+//    and a stride 5.5 % from the median kept out);
 //  - a kept stride more than `flag_fraction` from the median length or duration is kept but
 //    warned about, in a warning that names it ("stride 2 of leg 'left'"): no stride can be
 //    off by more than 5 % without a warning about that stride.
@@ -45,7 +49,7 @@ struct PlausibilityOptions {
 // Moves refused strides from `strides` into `kept_out` (each with its `status`; indices stay
 // those of the leg's whole strides, so strides.csv lists both) and appends the warnings.
 void CheckStrides(const std::vector<std::string>& leg_names, double min_phase_s,
-                  const PlausibilityOptions& options, std::vector<Stride>* strides,
+                  double frame_s, const PlausibilityOptions& options, std::vector<Stride>* strides,
                   std::vector<Stride>* kept_out, std::vector<std::string>* warnings);
 
 // The hip's forward pace (X per second, in `hip_m`'s frame) between its first and last frames
