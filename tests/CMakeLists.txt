@@ -55,7 +55,7 @@ gaitkit_add_test(io_test
     io/study_manifest_test.cc
   DEPS gaitkit::io)
 gaitkit_add_test(detect_test
-  SOURCES detect/color_blob_detector_test.cc detect/blurred_tag_match_test.cc
+  SOURCES detect/color_blob_detector_test.cc detect/blurred_tag_match_test.cc detect/smear_matting_test.cc
   DEPS gaitkit::detect gaitkit::pipeline)
 gaitkit_add_test(track_test
   SOURCES track/color_tracking_test.cc

@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "gaitkit/detect/color_blob_detector.h"
+
 namespace gaitkit {
 namespace {
 
@@ -252,6 +254,84 @@ TEST(ColorMarkerTrackerTest, BlobLongerThanItsStepIsNotConfident) {
   EXPECT_LT(out[0].confidence, 0.5);
   out = slow.Track(Smear({112, 120}, 0));
   EXPECT_GE(out[0].confidence, 0.9);
+}
+
+// A frame of an exposure: the grey floor with the 10 px dot of hue 120 swept from `from` to
+// `to` while the shutter is open (the mean over 64 positions), so each pixel is α·dot +
+// (1 − α)·floor; from == to is a sharp dot.
+cv::Mat Exposure(const cv::Point2d& from, const cv::Point2d& to) {
+  const cv::Vec3d floor(110, 110, 110), dot(220, 30.2, 30.2);  // BGR of HSV (120, 220, 220)
+  cv::Mat1d alpha(240, 320, 0.0);
+  constexpr int kSteps = 64;
+  for (int k = 0; k < kSteps; ++k) {
+    const cv::Point2d p = from + (to - from) * ((k + 0.5) / kSteps);
+    cv::Mat1b disc(alpha.size(), 0);
+    cv::circle(disc, cv::Point(static_cast<int>(std::lround(p.x * 16)),
+                               static_cast<int>(std::lround(p.y * 16))),
+               5 * 16, 255, cv::FILLED, cv::LINE_AA, 4);
+    cv::Mat1d d;
+    disc.convertTo(d, CV_64F, 1.0 / 255 / kSteps);
+    alpha += d;
+  }
+  cv::Mat3b bgr(alpha.size());
+  for (int y = 0; y < bgr.rows; ++y)
+    for (int x = 0; x < bgr.cols; ++x) {
+      const cv::Vec3d c = (1 - alpha(y, x)) * floor + alpha(y, x) * dot;
+      bgr(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]),
+                            cv::saturate_cast<uchar>(c[2]));
+    }
+  return bgr;
+}
+
+// A foot at rest for 6 frames, then swept 36 px a frame with the shutter open all frame (36 px
+// smears of a 10 px dot: α at most 0.28, saturation under the gate's 120, so its colour gate
+// finds nothing there), then at rest again. The smears are found by matting, each within
+// 0.5 px of its mid-exposure centre and confident, and the dot at rest after them is found as
+// before. The same swing with the leading half of one smear hidden (the floor drawn over it,
+// as where the leg passes in front) gives no confident point in that frame.
+TEST(ColorMarkerTrackerTest, SmearedDotIsFollowedAlongItsPath) {
+  const auto swing = [](ColorMarkerTracker* tracker, bool cut) -> std::vector<TrackedMarker> {
+    std::vector<TrackedMarker> out;
+    for (int f = 0; f < 6; ++f) {
+      out = tracker->Track(Exposure({60, 120}, {60, 120}));
+      EXPECT_TRUE(out[0].visible) << "frame " << f;
+    }
+    EXPECT_GE(out[0].confidence, 0.9);
+    for (int f = 1; f <= 3; ++f) {
+      const double centre = 60 + 36 * f;
+      const bool half = cut && f == 2;
+      cv::Mat frame = Exposure({centre - 18, 120}, {centre + 18, 120});
+      if (half) frame(cv::Rect(static_cast<int>(centre), 0, 80, 240)).setTo(cv::Scalar::all(110));
+      if (f == 1) {
+        cv::Mat hsv;
+        cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
+        ColorBlobOptions gate;
+        gate.min_area_px = 4, gate.max_area_px = 2000;
+        EXPECT_TRUE(DetectColorBlobs(hsv, ColorRule{120, 6, 120, 120}, gate, {}).empty())
+            << "the colour gate alone must miss the smear, or this test shows nothing";
+      }
+      out = tracker->Track(frame);
+      if (half) {
+        EXPECT_FALSE(out[0].visible && out[0].confidence >= 0.5)
+            << "a smear missing half its colour, at " << out[0].pixel.x();
+        continue;
+      }
+      if (cut) continue;
+      EXPECT_TRUE(out[0].visible) << "smear " << f;
+      if (!out[0].visible) continue;
+      EXPECT_NEAR(out[0].pixel.x(), centre, 0.5) << "smear " << f;
+      EXPECT_NEAR(out[0].pixel.y(), 120, 0.5) << "smear " << f;
+      EXPECT_GE(out[0].confidence, 0.9) << "smear " << f;
+    }
+    return tracker->Track(Exposure({176, 120}, {176, 120}));
+  };
+  ColorMarkerTracker tracker = Tracker({Dot("foot", "left", 120, 6)});
+  const std::vector<TrackedMarker> after = swing(&tracker, false);
+  ASSERT_TRUE(after[0].visible);
+  EXPECT_NEAR(after[0].pixel.x(), 176, 0.5);
+  EXPECT_GE(after[0].confidence, 0.9);
+  ColorMarkerTracker cut = Tracker({Dot("foot", "left", 120, 6)});
+  swing(&cut, true);
 }
 
 }  // namespace

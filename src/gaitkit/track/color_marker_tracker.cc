@@ -5,6 +5,7 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "gaitkit/detect/smear_matting.h"
 #include "gaitkit/util/error.h"
 
 namespace gaitkit {
@@ -21,6 +22,12 @@ constexpr double kNoOpeningBelowPx = 6;
 // A marker's expected size from its own clean blobs (ExpectedAreaPx): the last this many, and
 // no fewer than this many before they count.
 constexpr int kSizeSamples = 31, kMinSizeSamples = 10;
+// A marker's colour from its clean blobs (AddColourSample): no fewer than this many (a dot's
+// colour, unlike its size, does not depend on how it is seen).
+constexpr int kMinColourSamples = 3;
+// A smear found by FindSmear: the confidence it is given, and the least α mass (÷ the dot's
+// area) of a whole one (FindSmear).
+constexpr double kSmearConfidence = 0.9, kWholeSmearMass = 0.7;
 }  // namespace
 
 ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
@@ -142,6 +149,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   std::vector<bool> predicted(markers_.size(), false);  // placed near its own prediction
   std::vector<double> placed_hue(markers_.size(), 0.0);  // the mean hue of its blob
   std::vector<double> clean_mass_now(markers_.size(), -1.0);  // of a clean blob placed
+  std::vector<std::optional<cv::Vec3d>> clean_bgr_now(markers_.size());
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     State& st = states_[i];
     // Constant-velocity prediction; its uncertainty grows with the speed (a swinging foot
@@ -251,6 +259,16 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       }
       if (best && prediction) ambiguous = Ambiguous(passed, *best, best_score);
     }
+    // No blob of its colour: the dot may be smeared past its colour gate (FindSmear). Only for
+    // a marker seen in the frame before, so that its motion says where and which way.
+    std::optional<Eigen::Vector2d> smear;
+    if (!best && !ambiguous && prediction && st.missed == 0 && st.colour_bgr) {
+      const int w = static_cast<int>(gate + options_.window_px);
+      cv::Rect roi(static_cast<int>(prediction->x()) - w, static_cast<int>(prediction->y()) - w,
+                   2 * w, 2 * w);
+      if (neighbour_roi) roi &= *neighbour_roi;
+      smear = FindSmear(bgr, i, roi, *prediction, gate, out);
+    }
     if (ambiguous) {
       // Two candidates of the marker's colour agree with its motion and its links about as
       // well: report none rather than a guess (the fit bridges the frame).
@@ -280,11 +298,30 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       if (st.found_streak == 1) st.first_confidence = own;
       out[i] = {true, best->centre_px, confidence};
       placed_hue[i] = best->mean_hue;
-      if (best->point_symmetric && prediction && st.found_streak >= 3)
+      if (best->point_symmetric && prediction && st.found_streak >= 3) {
         clean_mass_now[i] = best->colour_mass_px / blob_options_.expected_area_px;
+        const cv::Point c(static_cast<int>(std::lround(best->centre_px.x())),
+                          static_cast<int>(std::lround(best->centre_px.y())));
+        const cv::Rect core = cv::Rect(c.x - 1, c.y - 1, 3, 3) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+        if (!core.empty()) {
+          const cv::Scalar m = cv::mean(bgr(core));
+          clean_bgr_now[i] = cv::Vec3d(m[0], m[1], m[2]);
+        }
+      }
       predicted[i] = prediction.has_value();
       st.before_last = st.missed == 0 ? st.last : std::nullopt;
       st.last = best->centre_px;
+      st.missed = 0;
+    } else if (smear) {
+      // Its streak goes on (the smear followed its motion); confident as a blob is, from the
+      // second frame of a streak.
+      ++st.found_streak;
+      if (st.found_streak == 1) st.first_confidence = kNotConfident;
+      out[i] = {true, *smear, st.found_streak >= 2 ? kSmearConfidence : kNotConfident};
+      placed_hue[i] = markers_[i].color->hue;
+      predicted[i] = true;
+      st.before_last = st.last;
+      st.last = *smear;
       st.missed = 0;
     } else {
       ++st.missed;
@@ -295,6 +332,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
   ClaimableByMissing(placed_hue, &out);
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (out[i].visible && clean_mass_now[i] >= 0) AddSizeSample(&states_[i], clean_mass_now[i]);
+    if (out[i].visible && clean_bgr_now[i]) AddColourSample(&states_[i], *clean_bgr_now[i]);
   }
   // A first detection followed by a confident second one (the motion then agrees) gets its
   // own confidence back in hindsight: TrackVideo rewrites the previous frame's row.
@@ -340,6 +378,82 @@ void ColorMarkerTracker::AddSizeSample(State* st, double mass_ratio) {
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
   st->expected_area_share = median >= 0.9 ? 1.0 : std::max(0.4, median);
+}
+
+// The colour a smear mixes with the background: the median BGR at the centre of the marker's
+// clean blobs (point-symmetric, followed by its motion for 3 frames or more: the whole dot in
+// view, not a fringe), per channel over the last kSizeSamples.
+void ColorMarkerTracker::AddColourSample(State* st, const cv::Vec3d& bgr) {
+  std::deque<cv::Vec3d>& samples = st->clean_bgr;
+  samples.push_back(bgr);
+  if (static_cast<int>(samples.size()) > kSizeSamples) samples.pop_front();
+  if (static_cast<int>(samples.size()) < kMinColourSamples) return;
+  cv::Vec3d median;
+  std::vector<double> channel(samples.size());
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t k = 0; k < samples.size(); ++k) channel[k] = samples[k][c];
+    std::nth_element(channel.begin(), channel.begin() + channel.size() / 2, channel.end());
+    median[c] = channel[channel.size() / 2];
+  }
+  st->colour_bgr = median;
+}
+
+// A dot moving 30-140 px a frame under a 5-10 ms shutter is a streak whose pixels mix its
+// colour with the floor's, outside its colour gate (seed-12 stress_02: a blue foot, gate hue
+// 121 ± 6, smeared over a brown floor to hue 127-131, missed for two frames of each swing at
+// 30 fps; its first streak shows 0.53 of the dot, so it stays missed, and the next then has no
+// seen frame before it). Found by matting (smear_matting.h) in the window around the prediction, a streak is
+// taken only when all of these hold, so that it is the whole dot and nothing else:
+//  - within the gate of the motion prediction, and at the right distance from the neighbours
+//    placed this frame (as a blob is);
+//  - its α mass 0.7-1.5 of the dot's area (ExpectedAreaPx): the shutter spreads the dot's
+//    colour, it does not add or remove any. A lighter streak has lost part of its length (to
+//    the leg in front of it, or where the median box took the leg for the background), and
+//    its centre lies toward the rest: over the 36 bird stress scenes (seed 12, unseen 7 and 3),
+//    streaks of mass 0.4-0.7 were 87 % within 2 px (12 of 90 beyond, up to 56 px), of 0.7 and
+//    more 45 of 45 (at most 2.0 px);
+//  - as wide as the dot (its SD across 0.6-1.5 of a disc's), its pixels' colour off the
+//    marker's line by at most 0.2 of the contrast (the good ones: 0.19 at most);
+//  - moving: a step from the last frame of at least a diameter, a length of at least a
+//    diameter and no more than the step plus 1.5 diameters (LongerThanItsMotion), and its axis
+//    within 26° of the step's direction (the good ones: within 16°). A dot at rest is not
+//    smeared; if its colour gate misses it, matting is no better guide.
+// Two or more such streaks apart by a diameter: none (as Ambiguous).
+std::optional<Eigen::Vector2d> ColorMarkerTracker::FindSmear(const cv::Mat& bgr, std::size_t i,
+                                                             const cv::Rect& roi,
+                                                             const Eigen::Vector2d& prediction,
+                                                             double gate,
+                                                             const std::vector<TrackedMarker>& out) {
+  const State& st = states_[i];
+  const double area = ExpectedAreaPx(i);
+  const double diameter = 2 * std::sqrt(area / std::numbers::pi);
+  SmearOptions options;
+  options.dot_diameter_px = diameter;
+  std::vector<Eigen::Vector2d> passed;
+  for (const Smear& s : DetectSmears(bgr, *st.colour_bgr, roi, options)) {
+    const double mass = s.alpha_mass_px / area, width = s.minor_sd_px / (0.25 * diameter);
+    const Eigen::Vector2d motion = s.centre_px - *st.last;
+    const double step = motion.norm();
+    const double length = std::sqrt(12 * std::max(0.0, s.major_sd_px * s.major_sd_px -
+                                                       s.minor_sd_px * s.minor_sd_px));
+    if ((s.centre_px - prediction).norm() > gate) continue;
+    if (mass < kWholeSmearMass || mass > 1.5 || width < 0.6 || width > 1.5) continue;
+    if (s.off_axis > 0.2) continue;
+    if (step < diameter || length < diameter || length > step + 1.5 * diameter) continue;
+    if (std::abs(s.axis.dot(motion)) < 0.9 * step) continue;
+    bool consistent = true;
+    for (std::size_t j = 0; j < i && consistent; ++j) {
+      if (link_px_[i][j] <= 0 || !out[j].visible) continue;
+      const double d = (s.centre_px - out[j].pixel).norm();
+      consistent = std::abs(d - link_px_[i][j]) <= options_.link_tolerance * link_px_[i][j];
+    }
+    if (!consistent) continue;
+    bool same = false;
+    for (const Eigen::Vector2d& p : passed) same = same || (p - s.centre_px).norm() < diameter;
+    if (!same) passed.push_back(s.centre_px);
+  }
+  if (passed.size() != 1) return std::nullopt;
+  return passed.front();
 }
 
 double ColorMarkerTracker::ExpectedAreaPx(std::size_t i) const {

@@ -85,6 +85,10 @@ class ColorMarkerTracker {
     // that disc its whole dot is expected to cover from them (ExpectedAreaPx).
     std::deque<double> clean_mass_ratio;
     double expected_area_share = 1;
+    // The BGR colour at the centre of its last kSizeSamples clean blobs, and their median (the
+    // colour a smear mixes with the background; FindSmear).
+    std::deque<cv::Vec3d> clean_bgr;
+    std::optional<cv::Vec3d> colour_bgr;
   };
 
   std::vector<MarkerSpec> markers_;
@@ -109,6 +113,15 @@ class ColorMarkerTracker {
   double ExpectedAreaPx(std::size_t i) const;
   // Adds a clean blob's colour mass ÷ the scale's disc and updates expected_area_share.
   static void AddSizeSample(State* st, double mass_ratio);
+  // Adds a clean blob's centre colour and updates colour_bgr.
+  static void AddColourSample(State* st, const cv::Vec3d& bgr);
+  // Marker i's dot smeared past its colour gate, found as a mix of its colour and the
+  // background (smear_matting.h) in `roi`, near its prediction and consistent with its motion
+  // and the neighbours placed this frame (`out`); none when no streak, or more than one,
+  // qualifies. Needs the marker seen in the frame before and its colour known.
+  std::optional<Eigen::Vector2d> FindSmear(const cv::Mat& bgr, std::size_t i, const cv::Rect& roi,
+                                           const Eigen::Vector2d& prediction, double gate,
+                                           const std::vector<TrackedMarker>& out);
   // The blob's mean hue lies nearer the colour of another marker than marker i's, and that
   // marker is not placed elsewhere (`out`: this frame's placements so far).
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob,
