@@ -11,6 +11,7 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "exposure_alpha.h"
 #include "gaitkit/detect/color_blob_detector.h"
 
 namespace gaitkit {
@@ -36,18 +37,7 @@ cv::Mat3d Floor() {
 // Adds to `frame` a dot of `colour` (6 px across) swept from `from` to `to` over the exposure.
 void AddSmear(cv::Mat3d* frame, const cv::Vec3d& colour, const cv::Point2d& from,
               const cv::Point2d& to) {
-  constexpr int kSteps = 64;
-  cv::Mat1d alpha(frame->size(), 0.0);
-  for (int k = 0; k < kSteps; ++k) {
-    const cv::Point2d p = from + (to - from) * ((k + 0.5) / kSteps);
-    cv::Mat1b disc(frame->size(), 0);
-    cv::circle(disc, cv::Point(static_cast<int>(std::lround(p.x * 16)),
-                               static_cast<int>(std::lround(p.y * 16))),
-               3 * 16, 255, cv::FILLED, cv::LINE_AA, 4);
-    cv::Mat1d d;
-    disc.convertTo(d, CV_64F, 1.0 / 255 / kSteps);
-    alpha += d;
-  }
+  const cv::Mat1d alpha = testing::ExposureAlpha(frame->size(), from, to, 3);
   for (int y = 0; y < frame->rows; ++y)
     for (int x = 0; x < frame->cols; ++x)
       (*frame)(y, x) = (1 - alpha(y, x)) * (*frame)(y, x) + alpha(y, x) * colour;

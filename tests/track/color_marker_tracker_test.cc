@@ -8,6 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "exposure_alpha.h"
 #include "gaitkit/detect/color_blob_detector.h"
 
 namespace gaitkit {
@@ -261,18 +262,7 @@ TEST(ColorMarkerTrackerTest, BlobLongerThanItsStepIsNotConfident) {
 // (1 − α)·floor; from == to is a sharp dot.
 cv::Mat Exposure(const cv::Point2d& from, const cv::Point2d& to) {
   const cv::Vec3d floor(110, 110, 110), dot(220, 30.2, 30.2);  // BGR of HSV (120, 220, 220)
-  cv::Mat1d alpha(240, 320, 0.0);
-  constexpr int kSteps = 64;
-  for (int k = 0; k < kSteps; ++k) {
-    const cv::Point2d p = from + (to - from) * ((k + 0.5) / kSteps);
-    cv::Mat1b disc(alpha.size(), 0);
-    cv::circle(disc, cv::Point(static_cast<int>(std::lround(p.x * 16)),
-                               static_cast<int>(std::lround(p.y * 16))),
-               5 * 16, 255, cv::FILLED, cv::LINE_AA, 4);
-    cv::Mat1d d;
-    disc.convertTo(d, CV_64F, 1.0 / 255 / kSteps);
-    alpha += d;
-  }
+  const cv::Mat1d alpha = testing::ExposureAlpha(cv::Size(320, 240), from, to, 5);
   cv::Mat3b bgr(alpha.size());
   for (int y = 0; y < bgr.rows; ++y)
     for (int x = 0; x < bgr.cols; ++x) {
