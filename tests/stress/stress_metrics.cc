@@ -83,10 +83,12 @@ constexpr Shortfall kShortfalls[] = {
     // "bridged" = pose not determined (fit/pose_determination.h): stress_00 now 0, so its
     // entry is gone. Its knee_ankle_rms_deg entry (9.52: an unconfirmed hip_R 72 mm off bent the
     // knee 59°) is gone too: doubtful points are vetted before the fit (h26), 0.49 now.
-    // 0.032 (first detections confirmed in hindsight; 0.0514 before)
-    {"stress_01", "near_leg_missed_share", 0.048},
+    // 0.024 (smears found by matting; 0.032 with first detections confirmed in hindsight,
+    // 0.0514 before)
+    {"stress_01", "near_leg_missed_share", 0.036},
     {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
-    {"stress_01", "bridged_visible_share", 0.11},  // 0.0714 (h26; 0.1071 h22)
+    // stress_01's and stress_07's bridged_visible_share entries are gone: 0.036 and 0.041 with
+    // smears found by matting (0.071 and 0.095 before).
     // One far-leg ankle moving 94 px a frame at 30 fps, whole in shape (unelongated, colour
     // mass 0.76 of a dot) but 4.5 px off: given 0 before only because the fixed asymmetry
     // allowance failed every small dot, 0.77 now (h26). Error grows with speed beyond 25 px a
@@ -110,9 +112,9 @@ constexpr Shortfall kShortfalls[] = {
     // (prior-bridged) frame before the foot came into view (55 ms late; contact_detection.cc
     // does not yet know which frames were observed).
     {"stress_02", "silent_bad_strides", 2},  // 1 (h25)
-    // 0.033 (hindsight; 0.0418 with no opening on < 6 px dots, 0.086 before)
-    {"stress_07", "near_leg_missed_share", 0.05},
-    {"stress_07", "bridged_visible_share", 0.15},  // 0.0954 (h26; 0.1867 h22)
+    // 0.022 (smears found by matting; 0.033 hindsight; 0.0418 with no opening on < 6 px dots,
+    // 0.086 before)
+    {"stress_07", "near_leg_missed_share", 0.033},
     {"stress_08", "near_leg_missed_share", 0.12},  // 0.080 (hindsight; 0.0908 before)
     {"stress_08", "bridged_visible_share", 0.19},  // 0.1206 (h26; 0.1631 h22)
     // 1 today (3 before; 4 counting a knee out of view)
