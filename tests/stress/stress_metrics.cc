@@ -112,9 +112,8 @@ constexpr Shortfall kShortfalls[] = {
     // (prior-bridged) frame before the foot came into view (55 ms late; contact_detection.cc
     // does not yet know which frames were observed).
     {"stress_02", "silent_bad_strides", 2},  // 1 (h25)
-    // 0.022 (smears found by matting; 0.033 hindsight; 0.0418 with no opening on < 6 px dots,
-    // 0.086 before)
-    {"stress_07", "near_leg_missed_share", 0.033},
+    // stress_07's near_leg_missed_share entry is gone: 0.018 with smears found by matting, also
+    // after a gap (0.033 with first detections confirmed in hindsight, 0.086 before).
     {"stress_08", "near_leg_missed_share", 0.12},  // 0.080 (hindsight; 0.0908 before)
     {"stress_08", "bridged_visible_share", 0.19},  // 0.1206 (h26; 0.1631 h22)
     // 1 today (3 before; 4 counting a knee out of view)

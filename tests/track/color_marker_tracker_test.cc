@@ -322,6 +322,21 @@ TEST(ColorMarkerTrackerTest, SmearedDotIsFollowedAlongItsPath) {
   EXPECT_GE(after[0].confidence, 0.9);
   ColorMarkerTracker cut = Tracker({Dot("foot", "left", 120, 6)});
   swing(&cut, true);
+
+  // After a frame where the dot is gone (hidden), the next smear is a first detection: under
+  // 0.5, and given its confidence in hindsight when the smear after it is found confidently.
+  ColorMarkerTracker gap = Tracker({Dot("foot", "left", 120, 6)});
+  for (int f = 0; f < 6; ++f) gap.Track(Exposure({60, 120}, {60, 120}));
+  EXPECT_FALSE(gap.Track(Exposure({-100, -100}, {-100, -100}))[0].visible);
+  std::vector<TrackedMarker> out = gap.Track(Exposure({114, 120}, {150, 120}));
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_NEAR(out[0].pixel.x(), 132, 0.5);
+  EXPECT_LT(out[0].confidence, 0.5);
+  out = gap.Track(Exposure({150, 120}, {186, 120}));
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_NEAR(out[0].pixel.x(), 168, 0.5);
+  EXPECT_GE(out[0].confidence, 0.9);
+  EXPECT_GE(out[0].previous_confidence, 0.9);
 }
 
 }  // namespace

@@ -260,9 +260,10 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       if (best && prediction) ambiguous = Ambiguous(passed, *best, best_score);
     }
     // No blob of its colour: the dot may be smeared past its colour gate (FindSmear). Only for
-    // a marker seen in the frame before, so that its motion says where and which way.
+    // a marker with a prediction (seen within the last 3 frames), so that its motion since
+    // then says where and which way.
     std::optional<Eigen::Vector2d> smear;
-    if (!best && !ambiguous && prediction && st.missed == 0 && st.colour_bgr) {
+    if (!best && !ambiguous && prediction && st.colour_bgr) {
       const int w = static_cast<int>(gate + options_.window_px);
       cv::Rect roi(static_cast<int>(prediction->x()) - w, static_cast<int>(prediction->y()) - w,
                    2 * w, 2 * w);
@@ -313,14 +314,15 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       st.last = best->centre_px;
       st.missed = 0;
     } else if (smear) {
-      // Its streak goes on (the smear followed its motion); confident as a blob is, from the
-      // second frame of a streak.
-      ++st.found_streak;
-      if (st.found_streak == 1) st.first_confidence = kNotConfident;
+      // Confident as a blob is, from the second frame of a streak: after a gap, under 0.5 until
+      // the next frame finds the marker again confidently (then in hindsight; over the 36 bird
+      // stress scenes 14 such, all within 2 px).
+      st.found_streak = st.missed == 0 ? st.found_streak + 1 : 1;
+      if (st.found_streak == 1) st.first_confidence = kSmearConfidence;
       out[i] = {true, *smear, st.found_streak >= 2 ? kSmearConfidence : kNotConfident};
       placed_hue[i] = markers_[i].color->hue;
       predicted[i] = true;
-      st.before_last = st.last;
+      st.before_last = st.missed == 0 ? st.last : std::nullopt;
       st.last = *smear;
       st.missed = 0;
     } else {
@@ -414,9 +416,9 @@ void ColorMarkerTracker::AddColourSample(State* st, const cv::Vec3d& bgr) {
 //    more 45 of 45 (at most 2.0 px);
 //  - as wide as the dot (its SD across 0.6-1.5 of a disc's), its pixels' colour off the
 //    marker's line by at most 0.2 of the contrast (the good ones: 0.19 at most);
-//  - moving: a step from the last frame of at least a diameter, a length of at least a
-//    diameter and no more than the step plus 1.5 diameters (LongerThanItsMotion), and its axis
-//    within 26° of the step's direction (the good ones: within 16°). A dot at rest is not
+//  - moving: a step a frame since the marker was last seen of at least a diameter, a length of
+//    at least a diameter and no more than that step plus 1.5 diameters (LongerThanItsMotion),
+//    and its axis within 26° of the step's direction (the good ones: within 16°). A dot at rest is not
 //    smeared; if its colour gate misses it, matting is no better guide.
 // Two or more such streaks apart by a diameter: none (as Ambiguous).
 std::optional<Eigen::Vector2d> ColorMarkerTracker::FindSmear(const cv::Mat& bgr, std::size_t i,
@@ -433,14 +435,14 @@ std::optional<Eigen::Vector2d> ColorMarkerTracker::FindSmear(const cv::Mat& bgr,
   for (const Smear& s : DetectSmears(bgr, *st.colour_bgr, roi, options)) {
     const double mass = s.alpha_mass_px / area, width = s.minor_sd_px / (0.25 * diameter);
     const Eigen::Vector2d motion = s.centre_px - *st.last;
-    const double step = motion.norm();
+    const double step = motion.norm() / (st.missed + 1);  // per frame, over a gap too
     const double length = std::sqrt(12 * std::max(0.0, s.major_sd_px * s.major_sd_px -
                                                        s.minor_sd_px * s.minor_sd_px));
     if ((s.centre_px - prediction).norm() > gate) continue;
     if (mass < kWholeSmearMass || mass > 1.5 || width < 0.6 || width > 1.5) continue;
     if (s.off_axis > 0.2) continue;
     if (step < diameter || length < diameter || length > step + 1.5 * diameter) continue;
-    if (std::abs(s.axis.dot(motion)) < 0.9 * step) continue;
+    if (std::abs(s.axis.dot(motion)) < 0.9 * motion.norm()) continue;
     bool consistent = true;
     for (std::size_t j = 0; j < i && consistent; ++j) {
       if (link_px_[i][j] <= 0 || !out[j].visible) continue;

@@ -118,7 +118,7 @@ class ColorMarkerTracker {
   // Marker i's dot smeared past its colour gate, found as a mix of its colour and the
   // background (smear_matting.h) in `roi`, near its prediction and consistent with its motion
   // and the neighbours placed this frame (`out`); none when no streak, or more than one,
-  // qualifies. Needs the marker seen in the frame before and its colour known.
+  // qualifies. Needs a prediction (the marker seen within the last 3 frames) and its colour.
   std::optional<Eigen::Vector2d> FindSmear(const cv::Mat& bgr, std::size_t i, const cv::Rect& roi,
                                            const Eigen::Vector2d& prediction, double gate,
                                            const std::vector<TrackedMarker>& out);
