@@ -268,7 +268,9 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       cv::Rect roi(static_cast<int>(prediction->x()) - w, static_cast<int>(prediction->y()) - w,
                    2 * w, 2 * w);
       if (neighbour_roi) roi &= *neighbour_roi;
-      smear = FindSmear(bgr, i, roi, *prediction, gate, out);
+      roi &= cv::Rect(0, 0, bgr.cols, bgr.rows);
+      // (An empty window is no search: DetectSmears reads an empty roi as the whole frame.)
+      if (!roi.empty()) smear = FindSmear(bgr, i, roi, *prediction, gate, out);
     }
     if (ambiguous) {
       // Two candidates of the marker's colour agree with its motion and its links about as
