@@ -17,8 +17,9 @@
 // is the dot at mid-exposure. Pixels under `min_alpha` are left out: the dot's anti-aliased
 // rim and the streak's faded ends (a whole streak shows about 0.9 of the dot's area), and a
 // dot swept over more than about 4 diameters, whose α stays under 0.2 everywhere. At 0.1
-// twice as many streaks were taken on the 36 bird stress scenes, 90 % of them within 2 px
-// and one 32 px off (at 0.2: 45 of 45 within 2 px).
+// twice as many streaks passed the tracker's checks (ColorMarkerTracker::FindSmear) on the 36
+// bird stress scenes, 90 % of them within 2 px and one 32 px off (at 0.2: 45 of 45 within
+// 2 px; 59 of 59 once streaks were looked for after a gap too).
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -47,7 +48,8 @@ struct Smear {
   double off_axis = 0;
 };
 
-// The streaks of `marker_bgr` inside `roi` of a BGR frame, largest α mass first.
+// The streaks of `marker_bgr` inside `roi` of a BGR frame (an empty `roi`: the whole frame),
+// largest α mass first.
 std::vector<Smear> DetectSmears(const cv::Mat& bgr, const cv::Vec3d& marker_bgr, cv::Rect roi,
                                 const SmearOptions& options);
 
