@@ -264,7 +264,10 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     // then says where and which way.
     std::optional<Eigen::Vector2d> smear;
     if (!best && !ambiguous && prediction && st.colour_bgr) {
-      const int w = static_cast<int>(gate + options_.window_px);
+      // One maximal step around the prediction at most: after a gap the gate grows a step a
+      // missed frame, and a median box over a window three steps wide (nearly a 720p frame)
+      // made `track` 9 % slower on the bench clip for the far leg's frequent misses.
+      const int w = static_cast<int>(std::min(gate, max_step_px_) + options_.window_px);
       cv::Rect roi(static_cast<int>(prediction->x()) - w, static_cast<int>(prediction->y()) - w,
                    2 * w, 2 * w);
       if (neighbour_roi) roi &= *neighbour_roi;
