@@ -116,10 +116,10 @@ TEST(StrideAnalysisTest, FewerThanTwoStridesWarns) {
 }
 
 // At 30 fps, a touchdown whose approach was not seen is timed by the speed threshold alone,
-// which can be a frame (33 ms, 7.6 % of the 0.44 s stride) off: the stride it ends is named in
-// a warning. With every frame seen, none is. 0.9 s: two touchdowns per foot, too few for the
-// shared event shape (event_shape_fit.h), so the √h rule times them from the frames next to
-// the floor (contact_detection.cc).
+// which can be a frame (33 ms, 7 % of the stride's measured 0.469 s) off: the stride it ends
+// is named in a warning. With every frame seen, none is. 0.9 s: two touchdowns per foot,
+// timed by the event shape the two feet share (event_shape_fit.h) where their frames were
+// seen.
 TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   WalkSpec w;
   w.fps = 30;
@@ -146,11 +146,12 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   EXPECT_THAT(named[0], ::testing::HasSubstr("stride 0 of leg '" + a.legs[0].name +
                                              "': the next touchdown was timed"));
   EXPECT_THAT(named[0], ::testing::HasSubstr("33.3 ms"));
-  EXPECT_THAT(named[0], ::testing::HasSubstr("up to 8 %"));
+  EXPECT_THAT(named[0], ::testing::HasSubstr("up to 7 %"));
   // Unseen for 3 frames before it (12-14), the foot may have landed anywhere in them (a
   // robot's blurred tags at 30 fps, stress robot_03: 3.2 frames late): the warning counts
-  // them, 1 + 3 frames, 4 × 33.3 ms of the 0.44 s stride. The lift-off at 0.35 s (frame
-  // 10.5, between seen frames) is counted the same: the speed at frame 11 rests on frame 12.
+  // them, 1 + 3 frames, 4 × 33.3 ms of the stride's measured 0.461 s. The lift-off at 0.35 s
+  // (frame 10.5, between seen frames) is counted the same: the speed at frame 11 rests on
+  // frame 12.
   for (int k = 12; k <= 14; ++k) input.legs[0].observed[k] = false;
   const GaitAnalysis gap = AnalyseGait(input, GaitOptions{});
   ASSERT_EQ(gap.strides.size(), 2u);
@@ -159,7 +160,7 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   EXPECT_THAT(counted[0], ::testing::HasSubstr(
                               "its lift-off (4 frames) and the next touchdown (4 frames) were"));
   EXPECT_THAT(counted[0], ::testing::HasSubstr("where the foot was not seen"));
-  EXPECT_THAT(counted[0], ::testing::HasSubstr("up to 30 %, its duty factor by up to 0.301"));
+  EXPECT_THAT(counted[0], ::testing::HasSubstr("up to 29 %, its duty factor by up to 0.289"));
 }
 
 // Stride velocity comes only from hips the markers placed at both touchdowns (stress seed 7

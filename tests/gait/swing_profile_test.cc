@@ -117,14 +117,18 @@ class SwingProfileTest
     : public ::testing::TestWithParam<std::tuple<Profile, double, double>> {};
 
 // KNOWN SHORTFALLS (issue 12): the cases the event rule misses (the trial's event shape,
-// event_shape_fit.h, where it applies; √h elsewhere), with today's worst event / worst stride
-// duty error. Noise-free, every profile meets the target from 60 fps up, and at 30 fps all
-// events do but sin² and the sliding foot's duty is 0.016. With 0.3 mm noise the first ~7 ms
-// in the air are lost in the noise: the shape's exponent (p = 1 for a linear descent, 1.5 for
-// sin^1.5) is pulled towards the prior's 2, or the F test cannot reject the √h times, which
-// are late for a foot that lands with vertical speed; so those feet come out late by up to a
-// frame at 60-120 fps and all profiles' duty misses at 30 fps. They are checked against one
-// frame + 3 ms per event and a duty error of 0.04, so a worse regression still fails.
+// event_shape_fit.h, shared by the two feet, where it applies; √h elsewhere), with today's
+// worst event / worst stride duty error. Noise-free, every profile meets the target from
+// 60 fps up, and at 30 fps all events do but sin² and the sliding foot's duty is 0.016. With
+// 0.3 mm noise the first ~7 ms in the air are lost in the noise: the shape's exponent (p = 1
+// for a linear descent) is pulled towards the prior's 2, or the F test cannot reject the √h
+// times, which are late for a foot that lands with vertical speed; so the linear descent and
+// the toe-first foot miss the duty target at 30 fps, and one stride's duty misses by 0.001-0.007
+// for sin² (30, 120 fps) and the sliding foot (30, 60 fps). They are checked against one
+// frame + 3 ms per event and a duty error of 0.04, so a worse regression still fails. (Pooling
+// the shape over the two feet met sin^1.5 at 30 and 60 fps, the linear descent and the toe-first
+// foot at 60 and 120 fps and the sliding foot at 120 fps, and cost the sliding foot at 60 fps
+// its 0.0088: 0.0165 now.)
 struct Shortfall {
   Profile profile;
   double fps, noise_m;
@@ -134,18 +138,12 @@ bool IsShortfall(Profile p, double fps, double noise_m) {
   static const Shortfall kShortfalls[] = {
       {Profile::kSin2, 30, kNoiseFreeM},          // 5.6 ms, duty 0.0160
       {Profile::kSliding, 30, kNoiseFreeM},       // 5.6 ms, duty 0.0160
-      {Profile::kSin2, 30, kNoiseM},              // 11.7 ms, duty 0.032
-      {Profile::kSin2, 120, kNoiseM},             // 7.1 ms, duty 0.017
-      {Profile::kSin15, 30, kNoiseM},             // 13.3 ms, duty 0.032
-      {Profile::kSin15, 60, kNoiseM},             // 6.6 ms, duty 0.017
-      {Profile::kLinearDescent, 30, kNoiseM},     // 17.7 ms, duty 0.026
-      {Profile::kLinearDescent, 60, kNoiseM},     // 14.1 ms, duty 0.038
-      {Profile::kLinearDescent, 120, kNoiseM},    // 7.6 ms, duty 0.021
-      {Profile::kToeFirst, 30, kNoiseM},          // 17.2 ms, duty 0.021
-      {Profile::kToeFirst, 60, kNoiseM},          // 9.6 ms, duty 0.020
-      {Profile::kToeFirst, 120, kNoiseM},         // 7.6 ms, duty 0.021
-      {Profile::kSliding, 30, kNoiseM},           // 11.7 ms, duty 0.032
-      {Profile::kSliding, 120, kNoiseM},          // 7.8 ms, duty 0.024
+      {Profile::kSin2, 30, kNoiseM},              // 7.0 ms, duty 0.0215
+      {Profile::kSin2, 120, kNoiseM},             // 4.9 ms, duty 0.0171
+      {Profile::kLinearDescent, 30, kNoiseM},     // 14.5 ms, duty 0.0236
+      {Profile::kToeFirst, 30, kNoiseM},          // 13.9 ms, duty 0.0229
+      {Profile::kSliding, 30, kNoiseM},           // 4.7 ms, duty 0.0161
+      {Profile::kSliding, 60, kNoiseM},           // 4.4 ms, duty 0.0165
   };
   for (const Shortfall& s : kShortfalls) {
     if (s.profile == p && s.fps == fps && s.noise_m == noise_m) return true;

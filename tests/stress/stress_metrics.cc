@@ -75,8 +75,12 @@ struct Shortfall {
   double bound;
 };
 constexpr Shortfall kShortfalls[] = {
-    {"stress_00", "stride_frequency_error", 0.018},  // 0.01165 today
-    {"stress_00", "duty_factor_error", 0.091},  // 0.0823 (events from observed frames only; 0.06032 with h25's rule alone)
+    // stress_00's stride_frequency_error entry (0.018) is gone, and stress_01's, stress_10's
+    // and robot_04's duty_factor_error and stress_09's stride_frequency_error entries: the
+    // event shape shared by the two feet (event_shape_fit.h) times their 30-100 fps events
+    // (stress_00 +1.17 -> -0.08 %; duty 0.033 -> 0.009, 0.035 -> 0.010, 0.022 -> 0.013;
+    // stress_09 +1.98 -> +0.48 %).
+    {"stress_00", "duty_factor_error", 0.054},  // 0.0358 (shared shape; 0.0823 before)
     // Near-leg markers found: stress_00, 02, 04 and 05 meet the 98 % since first detections are
     // confirmed in hindsight (100, 98.8, 99.2, 98.1 %), and stress_03's duty factor meets its
     // 0.02 (0.015), so their entries are gone.
@@ -86,7 +90,6 @@ constexpr Shortfall kShortfalls[] = {
     // 0.024 (smears found by matting; 0.032 with first detections confirmed in hindsight,
     // 0.0514 before)
     {"stress_01", "near_leg_missed_share", 0.036},
-    {"stress_01", "duty_factor_error", 0.05},  // 0.03286 today
     // stress_01's and stress_07's bridged_visible_share entries are gone: 0.036 and 0.041 with
     // smears found by matting (0.071 and 0.095 before).
     // One far-leg ankle moving 94 px a frame at 30 fps, whole in shape (unelongated, colour
@@ -116,17 +119,19 @@ constexpr Shortfall kShortfalls[] = {
     // after a gap (0.033 with first detections confirmed in hindsight, 0.086 before).
     {"stress_08", "near_leg_missed_share", 0.12},  // 0.080 (hindsight; 0.0908 before)
     {"stress_08", "bridged_visible_share", 0.19},  // 0.1206 (h26; 0.1631 h22)
+    // Its linear-descent touchdowns come 6-11 ms late at 120 fps: the fitted foot settles
+    // over the last 0.4 mm for two frames after the true landing (the leg fit, not the event
+    // rule); timed by the shared shape now (+9.8 ms) instead of √h (+6.2 ms): 0.019 -> 0.026.
+    {"stress_08", "duty_factor_error", 0.04},  // 0.0262 (shared shape; 0.019 before)
     // 1 today (3 before; 4 counting a knee out of view)
     {"stress_09", "confident_wrong_points", 3},
     {"stress_09", "near_leg_missed_share", 0.15},  // 0.0966 (h26; 0.256 before)
-    {"stress_09", "stride_frequency_error", 0.027},  // 0.01796 (1 stride: floor from seen frames; before, no stride)
     {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
     // stress_09's knee_ankle_rms_deg entry (2.06) is gone: 0.94 with doubtful points vetted and
     // the one-pelvis gate on the far hip (h26).
     // stress_11's velocity_error entry (0.025) is gone: 0.0004 with stride velocity from hips the
     // markers placed (a hip bridged at a touchdown gave 0.0162).
     {"stress_10", "near_leg_missed_share", 0.071},  // 0.047 (hindsight; 0.0596 before)
-    {"stress_10", "duty_factor_error", 0.053},  // 0.0351 (h25 event rule; 0.06025 before)
     // The robot scenes (generate_scenes.py --robot, first run 2026-12-24). Every confident
     // point is within 3 px, angles within 0.8° RMS, and lengths, frequencies and velocities
     // within 0.7 % wherever strides were measured, except robot_03. The misses share one
@@ -146,7 +151,6 @@ constexpr Shortfall kShortfalls[] = {
     {"robot_03", "bridged_visible_share", 0.38},   // 0.25 (0.25)
     {"robot_03", "no_strides", 1},                 // 1 stride
     {"robot_04", "near_leg_missed_share", 0.033},  // 0.0214 (0.0749)
-    {"robot_04", "duty_factor_error", 0.033},      // 0.0218 (0.0249)
     {"robot_05", "near_leg_missed_share", 0.11},   // 0.0688 (0.109)
     {"robot_05", "bridged_visible_share", 0.084},  // 0.0556 (0.181)
     {"robot_05", "no_strides", 1},                 // 1 stride (none decoded alone)

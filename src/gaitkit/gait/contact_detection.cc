@@ -81,18 +81,26 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
 void ContactOptions::Check() const {
   gaitkit::Check(height_on_m > 0 && height_off_m >= height_on_m && speed_on_m_s > 0 &&
                      speed_off_m_s >= speed_on_m_s && min_phase_s >= 0 && floor_percentile > 0 &&
-                     floor_percentile < 0.5 && refine_min_height_m >= 0 &&
-                     same_footprint_m >= 0 && speed_fraction_of_walk >= 0 &&
-                     height_fraction_of_excursion >= 0,
+                     floor_percentile < 0.5 && refine_min_height_m >= 0 && same_footprint_m >= 0 &&
+                     speed_fraction_of_walk >= 0 && height_fraction_of_excursion >= 0,
                  "contact options: expected 0 < on <= off thresholds, a minimum phase >= 0 and a "
                  "floor percentile in (0, 0.5)");
 }
 
-ContactEvents DetectContacts(const std::vector<double>& time_s,
-                             const std::vector<Eigen::Vector2d>& foot_m,
-                             const ContactOptions& options,
-                             const std::vector<bool>& observed) {
-  options.Check();
+namespace {
+
+// One foot's contacts from the thresholds, its events timed by √h (or the threshold); the
+// shared-shape timing (below) comes after, over all the feet.
+struct FootContacts {
+  ContactEvents events;
+  std::vector<ContactChange> changes;
+  std::vector<double> coarse_s;
+  double excursion_m = 0;
+};
+
+FootContacts ThresholdContacts(const std::vector<double>& time_s,
+                               const std::vector<Eigen::Vector2d>& foot_m,
+                               const ContactOptions& options, const std::vector<bool>& observed) {
   const int n = static_cast<int>(time_s.size());
   Check(n >= 5 && static_cast<int>(foot_m.size()) == n,
         "contacts: need at least 5 frames with a foot position each");
@@ -101,7 +109,8 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
             std::to_string(n));
   for (const Eigen::Vector2d& p : foot_m) Check(p.allFinite(), "contacts: a foot position is NaN");
   const double dt = (time_s.back() - time_s.front()) / (n - 1);
-  ContactEvents out;
+  FootContacts foot;
+  ContactEvents& out = foot.events;
   // The trial's scales (floor level, height excursion, walking speed) from the frames where the
   // foot was seen: a fit bridging a foot that left the view can draw it far below the floor
   // (stress_09: 57 mm), which moved the floor percentile under every real stance. With fewer
@@ -127,12 +136,11 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
   out.contact.assign(n, false);
   // The trial's own scales: its walking speed and the foot's height excursion.
   const int first = scale_frames.front(), last = scale_frames.back();
-  const double walk_m_s = std::abs(foot_m[last].x() - foot_m[first].x()) /
-                          std::max(time_s[last] - time_s[first], 1e-9);
+  const double walk_m_s =
+      std::abs(foot_m[last].x() - foot_m[first].x()) / std::max(time_s[last] - time_s[first], 1e-9);
   std::vector<double> lifted;
   for (int k : scale_frames) lifted.push_back(foot_m[k].y() - out.floor_y_m);
-  std::nth_element(lifted.begin(), lifted.begin() + static_cast<int>(0.95 * (m - 1)),
-                   lifted.end());
+  std::nth_element(lifted.begin(), lifted.begin() + static_cast<int>(0.95 * (m - 1)), lifted.end());
   const double excursion_m = std::max(0.0, lifted[static_cast<int>(0.95 * (m - 1))]);
   const double fs = options.speed_fraction_of_walk * walk_m_s;
   const double fh = options.height_fraction_of_excursion * excursion_m;
@@ -158,8 +166,8 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
   out.merged_same_footprint = MergeSameFootprint(&out.contact, foot_m, options.same_footprint_m);
   // Events between frames: where the speed crosses its threshold (on for a touchdown, off for
   // a lift-off), linearly interpolated between the two frames around the change...
-  std::vector<ContactChange> changes;
-  std::vector<double> coarse_s;
+  std::vector<ContactChange>& changes = foot.changes;
+  std::vector<double>& coarse_s = foot.coarse_s;
   for (int k = 1; k < n; ++k) {
     if (out.contact[k] == out.contact[k - 1]) continue;
     const double threshold = out.contact[k] ? used.speed_on_m_s : used.speed_off_m_s;
@@ -173,24 +181,62 @@ ContactEvents DetectContacts(const std::vector<double>& time_s,
                            ? RefineEvent(time_s, foot_m, out.contact, observed, k, used, coarse)
                            : coarse});
   }
-  // ...then timed from the trial's own shape of the height near the ground (event_shape_fit.h)
-  // where that shape describes the event's frames; elsewhere the √h time stands.
-  EventShapeResult shaped;
+  foot.excursion_m = excursion_m;
+  return foot;
+}
+
+}  // namespace
+
+std::vector<ContactEvents> DetectContactsOfFeet(
+    const std::vector<double>& time_s, const std::vector<std::vector<Eigen::Vector2d>>& feet_m,
+    const ContactOptions& options, const std::vector<std::vector<bool>>& observed) {
+  options.Check();
+  Check(observed.empty() || observed.size() == feet_m.size(),
+        "contacts: " + std::to_string(observed.size()) + " observed masks for " +
+            std::to_string(feet_m.size()) + " feet");
+  auto seen_mask = [&](std::size_t f) -> const std::vector<bool>& {
+    static const std::vector<bool> kEverywhere;
+    return observed.empty() ? kEverywhere : observed[f];
+  };
+  std::vector<FootContacts> feet;
+  for (std::size_t f = 0; f < feet_m.size(); ++f)
+    feet.push_back(ThresholdContacts(time_s, feet_m[f], options, seen_mask(f)));
+  // ...then timed from the trial's own shape of the height near the ground (event_shape_fit.h),
+  // shared by the feet, where that shape describes the event's frames; elsewhere the √h time
+  // stands.
+  std::vector<EventShapeResult> shaped(feet.size());
   if (options.refine_events && options.shape_events) {
-    std::vector<double> y;
-    for (const Eigen::Vector2d& p : foot_m) y.push_back(p.y());
-    shaped = FitEventShapes(time_s, y, out.contact, observed, changes, excursion_m,
-                            EventShapeOptions{});
+    std::vector<FootEventSeries> series(feet.size());
+    for (std::size_t f = 0; f < feet.size(); ++f) {
+      for (const Eigen::Vector2d& p : feet_m[f]) series[f].height_m.push_back(p.y());
+      series[f].contact = feet[f].events.contact;
+      series[f].observed = seen_mask(f);
+      series[f].changes = feet[f].changes;
+      series[f].clearance_m = feet[f].excursion_m;
+    }
+    shaped = FitEventShapes(time_s, series, EventShapeOptions{});
   }
-  for (std::size_t i = 0; i < changes.size(); ++i) {
-    const bool by_shape = !shaped.refined.empty() && shaped.refined[i];
-    const double t = by_shape ? shaped.time_s[i] : changes[i].fallback_s;
-    const bool refined = by_shape || t != coarse_s[i];
-    (changes[i].touchdown ? out.touchdown_s : out.liftoff_s).push_back(t);
-    (changes[i].touchdown ? out.touchdown_refined : out.liftoff_refined).push_back(refined);
-    (changes[i].touchdown ? out.touchdown_shaped : out.liftoff_shaped).push_back(by_shape);
+  std::vector<ContactEvents> out;
+  for (std::size_t f = 0; f < feet.size(); ++f) {
+    ContactEvents& ev = feet[f].events;
+    const std::vector<ContactChange>& changes = feet[f].changes;
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+      const bool by_shape = !shaped[f].refined.empty() && shaped[f].refined[i];
+      const double t = by_shape ? shaped[f].time_s[i] : changes[i].fallback_s;
+      const bool refined = by_shape || t != feet[f].coarse_s[i];
+      (changes[i].touchdown ? ev.touchdown_s : ev.liftoff_s).push_back(t);
+      (changes[i].touchdown ? ev.touchdown_refined : ev.liftoff_refined).push_back(refined);
+      (changes[i].touchdown ? ev.touchdown_shaped : ev.liftoff_shaped).push_back(by_shape);
+    }
+    out.push_back(std::move(ev));
   }
   return out;
+}
+
+ContactEvents DetectContacts(const std::vector<double>& time_s,
+                             const std::vector<Eigen::Vector2d>& foot_m,
+                             const ContactOptions& options, const std::vector<bool>& observed) {
+  return DetectContactsOfFeet(time_s, {foot_m}, options, {observed})[0];
 }
 
 }  // namespace gaitkit

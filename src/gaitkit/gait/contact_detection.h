@@ -11,7 +11,8 @@
 // height grows as the square of the time since lift-off). The speed threshold alone is
 // crossed late when the foot starts slowly (8 ms at the dove's lift-off at 60 fps). Where
 // the trial's own events show another shape (a foot that lands with vertical speed), they are
-// timed from that shape instead (event_shape_fit.h; `shape_events`), where it applies.
+// timed from that shape instead (event_shape_fit.h; `shape_events`), where it applies; the
+// shape is the trial's, shared by its feet (DetectContactsOfFeet).
 
 #include <Eigen/Core>
 #include <vector>
@@ -70,7 +71,13 @@ struct ContactEvents {
 // length.
 ContactEvents DetectContacts(const std::vector<double>& time_s,
                              const std::vector<Eigen::Vector2d>& foot_m,
-                             const ContactOptions& options,
-                             const std::vector<bool>& observed = {});
+                             const ContactOptions& options, const std::vector<bool>& observed = {});
+
+// The same for every foot of a trial at once (`observed`: one mask per foot, or empty): each
+// foot's thresholds, floor and √h times are its own, the event shape is shared by the feet
+// (event_shape_fit.h). One result per foot, in order.
+std::vector<ContactEvents> DetectContactsOfFeet(
+    const std::vector<double>& time_s, const std::vector<std::vector<Eigen::Vector2d>>& feet_m,
+    const ContactOptions& options, const std::vector<std::vector<bool>>& observed = {});
 
 }  // namespace gaitkit

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "gaitkit/util/stats.h"
@@ -15,7 +16,7 @@ namespace {
 // One event's frames: times, heights above its stance level, and the range its time may take.
 // τ = sign·(t − t_event): +1 for a lift-off (the swing follows), −1 for a touchdown.
 struct Window {
-  int change = 0;
+  int foot = 0, change = 0;
   double sign = 1;
   std::vector<double> t, h;
   double lo_s = 0, hi_s = 0;
@@ -91,8 +92,7 @@ double Refine(F f, double x, double half, double lo, double hi, double* fx) {
 // The event time minimising the window's residuals for a given shape: a half-frame grid over
 // the window's range, then golden-section search around the best point. A grid, not a descent
 // from the threshold's time, so a shape that starts at the wrong frame is not a trap.
-double BestEventTime(const Window& w, const Shape& s, double scale_s, double dt,
-                     double* sse_out) {
+double BestEventTime(const Window& w, const Shape& s, double scale_s, double dt, double* sse_out) {
   auto sse = [&](double t) { return WindowSse(w, s, t, scale_s); };
   const double step = dt / 2;
   double best_t = w.lo_s, best = std::numeric_limits<double>::infinity();
@@ -165,8 +165,8 @@ struct FitResult {
 // each p on a 0.1 grid: A on a log grid with C = 0, each point scored by every event's best
 // time, then A refined; from those times, (A, C) by variable projection (below). The exponent
 // is chosen with a prior (below).
-FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions& options,
-                         double dt, double scale_s, double cap_m) {
+FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions& options, double dt,
+                         double scale_s, double cap_m) {
   auto score = [&](Shape s, std::vector<double>* times) {
     double total = 0;
     if (times) times->clear();
@@ -218,7 +218,8 @@ FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions&
   // function of the times alone; each time in turn is searched on a half-frame grid and
   // refined (coordinate descent), from the one-term fit's times.
   auto pooled_sse = [&](Shape s, const std::vector<double>& times) {
-    if (!FitSharedAmplitudes(ws, times, scale_s, &s)) return std::numeric_limits<double>::infinity();
+    if (!FitSharedAmplitudes(ws, times, scale_s, &s))
+      return std::numeric_limits<double>::infinity();
     double total = 0;
     for (std::size_t k = 0; k < ws.size(); ++k) total += WindowSse(ws[k], s, times[k], scale_s);
     return total;
@@ -256,23 +257,20 @@ FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions&
   return best;
 }
 
-}  // namespace
-
-EventShapeResult FitEventShapes(const std::vector<double>& time_s,
-                                const std::vector<double>& height_m,
-                                const std::vector<bool>& contact,
-                                const std::vector<bool>& observed,
-                                const std::vector<ContactChange>& changes, double clearance_m,
-                                const EventShapeOptions& options) {
-  EventShapeResult out;
-  for (const ContactChange& c : changes) out.time_s.push_back(c.fallback_s);
-  out.refined.assign(changes.size(), false);
+// Each timeable event's window of one foot, appended to `by_type` ([0] lift-offs, [1]
+// touchdowns).
+void AddWindows(const std::vector<double>& time_s, const FootEventSeries& foot, int foot_index,
+                const EventShapeOptions& options, std::vector<Window> by_type[2]) {
   const int n = static_cast<int>(time_s.size());
-  if (n < 5 || !(clearance_m > 0)) return out;
-  const double dt = (time_s.back() - time_s.front()) / (n - 1);
-  std::vector<Window> by_type[2];  // [0] lift-offs, [1] touchdowns
-  for (std::size_t ci = 0; ci < changes.size(); ++ci) {
-    const ContactChange& c = changes[ci];
+  const std::vector<double>& height_m = foot.height_m;
+  const std::vector<bool>& contact = foot.contact;
+  const std::vector<bool>& observed = foot.observed;
+  const double clearance_m = foot.clearance_m;
+  if (!(clearance_m > 0) || static_cast<int>(height_m.size()) != n ||
+      static_cast<int>(contact.size()) != n)
+    return;
+  for (std::size_t ci = 0; ci < foot.changes.size(); ++ci) {
+    const ContactChange& c = foot.changes[ci];
     const int k = c.frame;
     if (k < 1 || k >= n) continue;
     // The stance next to the change, and the step from it into the swing.
@@ -303,7 +301,7 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     if (!(swing_clearance > 0)) continue;
     if (stance_sd > options.max_stance_sd_fraction * clearance_m) continue;
     Window w;
-    w.change = static_cast<int>(ci);
+    w.foot = foot_index, w.change = static_cast<int>(ci);
     w.sign = step;
     // Half the foot's clearance, but never past 80 % of this swing's own peak (so the window
     // stops before the apex even where the clearance overstates this swing).
@@ -334,48 +332,91 @@ EventShapeResult FitEventShapes(const std::vector<double>& time_s,
     w.event_s = std::clamp(c.fallback_s, w.lo_s, w.hi_s);
     by_type[c.touchdown ? 1 : 0].push_back(w);
   }
+}
+
+// One type's shared fit: the events' times where the shape applies (`used`).
+struct TypeFit {
+  bool used = false;
+  std::vector<double> event_s;
+  double exponent = 0, f_ratio = 0;
+};
+
+TypeFit FitType(const std::vector<Window>& ws, const std::vector<FootEventSeries>& feet,
+                const EventShapeOptions& options, double dt) {
+  TypeFit out;
+  if (ws.empty()) return out;
+  double scale_s = dt;
+  std::vector<double> caps;
+  for (const Window& w : ws) {
+    scale_s = std::max(scale_s, w.hi_s - w.lo_s);
+    caps.push_back(w.cap_m);
+  }
+  const double cap_m = Median(caps);
+  // A shape shared by two events is not identified at a low frame rate: with two frames
+  // each below the window's top, a wrong time and a bent shape fit them as well as the
+  // truth (dove_slow's fitted left foot at 60 fps: both touchdowns timed 45-52 ms into the
+  // stance by the free fit). At least `min_events` events pool the shape.
+  const int events = static_cast<int>(ws.size());
+  if (events < options.min_events) return out;
+  const FitResult fit = FitSharedShape(ws, options, dt, scale_s, cap_m);
+  if (fit.event_s.size() != ws.size()) return out;
+  // The shape's times replace the fallback ones only where the frames reject the fallback:
+  // an F test of the free fit against the shape refitted with every event held at its √h
+  // time (one degree of freedom per event), at the 1 % level, the noise taken from the free
+  // fit's own residuals. Not from the stance: a fitted foot is held still in stance by the
+  // leg model, and its stance heights scatter by a third of its swing's (0.05 against
+  // 0.1-0.3 mm on dove_slow), so a stance-scaled test calls any misfit significant.
+  // Otherwise the √h rule, exact for a foot whose vertical velocity is continuous, stands.
+  std::vector<double> fallback;
+  for (const Window& w : ws) fallback.push_back(feet[w.foot].changes[w.change].fallback_s);
+  int points = 0;
+  for (const Window& w : ws) points += static_cast<int>(w.t.size());
+  const int dof = points - 3 - events;
+  if (dof < 1) return out;
+  const double held_sse = FallbackSse(ws, fallback, options, scale_s);
+  const double free_sse = SharedSse(ws, fit.shape, fit.event_s, scale_s);
+  const double f = (held_sse - free_sse) / events / std::max(free_sse / dof, 1e-300);
+  const double f_critical = FQuantile99(events, dof);
+  out.f_ratio = f / f_critical;
+  if (!(f > f_critical)) return out;
+  out.used = true, out.event_s = fit.event_s, out.exponent = fit.shape.p;
+  return out;
+}
+
+}  // namespace
+
+std::vector<EventShapeResult> FitEventShapes(const std::vector<double>& time_s,
+                                             const std::vector<FootEventSeries>& feet,
+                                             const EventShapeOptions& options) {
+  std::vector<EventShapeResult> out(feet.size());
+  for (std::size_t f = 0; f < feet.size(); ++f) {
+    for (const ContactChange& c : feet[f].changes) out[f].time_s.push_back(c.fallback_s);
+    out[f].refined.assign(feet[f].changes.size(), false);
+  }
+  const int n = static_cast<int>(time_s.size());
+  if (n < 5) return out;
+  const double dt = (time_s.back() - time_s.front()) / (n - 1);
+  std::vector<Window> by_type[2];  // [0] lift-offs, [1] touchdowns
+  for (std::size_t f = 0; f < feet.size(); ++f)
+    AddWindows(time_s, feet[f], static_cast<int>(f), options, by_type);
+  // The two types on their own threads (the fit is most of the gait stage, and they share
+  // nothing), merged in order.
+  auto lift_offs =
+      std::async(std::launch::async, [&] { return FitType(by_type[0], feet, options, dt); });
+  const TypeFit touchdowns = FitType(by_type[1], feet, options, dt);
+  const TypeFit fits[2] = {lift_offs.get(), touchdowns};
   for (int type = 0; type < 2; ++type) {
-    if (by_type[type].empty()) continue;
-    const std::vector<Window>& ws = by_type[type];
-    double scale_s = dt;
-    std::vector<double> caps;
-    for (const Window& w : ws) {
-      scale_s = std::max(scale_s, w.hi_s - w.lo_s);
-      caps.push_back(w.cap_m);
+    const TypeFit& fit = fits[type];
+    for (EventShapeResult& r : out) {
+      (type == 0 ? r.liftoff_f_ratio : r.touchdown_f_ratio) = fit.f_ratio;
+      if (fit.used) (type == 0 ? r.liftoff_exponent : r.touchdown_exponent) = fit.exponent;
     }
-    const double cap_m = Median(caps);
-    // A shape shared by two events is not identified at a low frame rate: with two frames
-    // each below the window's top, a wrong time and a bent shape fit them as well as the
-    // truth (dove_slow's fitted left foot at 60 fps: both touchdowns timed 45-52 ms into the
-    // stance by the free fit). At least `min_events` events pool the shape.
-    const int events = static_cast<int>(ws.size());
-    if (events < options.min_events) continue;
-    const FitResult fit = FitSharedShape(ws, options, dt, scale_s, cap_m);
-    if (fit.event_s.size() != by_type[type].size()) continue;
-    // The shape's times replace the fallback ones only where the frames reject the fallback:
-    // an F test of the free fit against the shape refitted with every event held at its √h
-    // time (one degree of freedom per event), at the 1 % level, the noise taken from the free
-    // fit's own residuals. Not from the stance: a fitted foot is held still in stance by the
-    // leg model, and its stance heights scatter by a third of its swing's (0.05 against
-    // 0.1-0.3 mm on dove_slow), so a stance-scaled test calls any misfit significant.
-    // Otherwise the √h rule, exact for a foot whose vertical velocity is continuous, stands.
-    std::vector<double> fallback;
-    for (const Window& w : ws) fallback.push_back(changes[w.change].fallback_s);
-    int points = 0;
-    for (const Window& w : ws) points += static_cast<int>(w.t.size());
-    const int dof = points - 3 - events;
-    if (dof < 1) continue;
-    const double held_sse = FallbackSse(ws, fallback, options, scale_s);
-    const double free_sse = SharedSse(ws, fit.shape, fit.event_s, scale_s);
-    const double f = (held_sse - free_sse) / events / std::max(free_sse / dof, 1e-300);
-    const double f_critical = FQuantile99(events, dof);
-    (type == 0 ? out.liftoff_f_ratio : out.touchdown_f_ratio) = f / f_critical;
-    if (!(f > f_critical)) continue;
+    if (!fit.used) continue;
     for (std::size_t i = 0; i < fit.event_s.size(); ++i) {
-      out.time_s[by_type[type][i].change] = fit.event_s[i];
-      out.refined[by_type[type][i].change] = true;
+      const Window& w = by_type[type][i];
+      out[w.foot].time_s[w.change] = fit.event_s[i];
+      out[w.foot].refined[w.change] = true;
     }
-    (type == 0 ? out.liftoff_exponent : out.touchdown_exponent) = fit.shape.p;
   }
   return out;
 }

@@ -9,8 +9,9 @@
 // where p says how the foot meets the ground: 2 for a foot whose vertical speed is continuous
 // (gaitkit's sin² swing), 1.5 for a sin^1.5 clearance, 1 for a linear descent or a toe that
 // lands still moving down, and the C term carries the bend of the curve further up. A foot's
-// swings repeat through a trial, so the shape (p, A, C) is shared by all lift-offs of one foot
-// and, separately, by all its touchdowns, and only each event's time τ = 0 is its own. With
+// swings repeat through a trial, and the feet of one animal walking one gait swing alike, so
+// the shape (p, A, C) is shared by all lift-offs of the trial's feet and, separately, by all
+// their touchdowns, and only each event's time τ = 0 is its own. With
 // the shape pooled over the trial's strides, which the frames sample at different sub-frame
 // phases, a 30 fps clip with one or two frames between the floor and half the clearance still
 // pins every event; at 240 fps each event has many frames of its own.
@@ -42,7 +43,7 @@ struct EventShapeOptions {
   double min_exponent = 0.8, max_exponent = 3.0;
   // The exponent's prior (event_shape_fit.cc): centre and SD.
   double prior_exponent = 2.0, prior_exponent_sd = 0.3;
-  // Fewest events of one type (per foot) to pool a shape over (event_shape_fit.cc).
+  // Fewest events of one type (over the feet) to pool a shape over (event_shape_fit.cc).
   int min_events = 3;
 };
 
@@ -56,8 +57,8 @@ struct ContactChange {
 };
 
 struct EventShapeResult {
-  std::vector<double> time_s;   // per change
-  std::vector<bool> refined;    // false where the fallback stands
+  std::vector<double> time_s;  // per change
+  std::vector<bool> refined;   // false where the fallback stands
   // The fitted exponent p of the lift-offs and of the touchdowns (0 where none was fitted).
   double liftoff_exponent = 0, touchdown_exponent = 0;
   // The F statistic of the free times against the fallback times held, over its 1 % critical
@@ -65,15 +66,24 @@ struct EventShapeResult {
   double liftoff_f_ratio = 0, touchdown_f_ratio = 0;
 };
 
-// `height_m` is the foot's height per frame (any datum), `contact` the cleaned-up per-frame
-// state, `observed` whether the foot was seen in each frame (empty: everywhere; an event whose
-// window holds a frame not seen keeps its fallback), `clearance_m` the foot's height
-// excursion above its stance level.
-EventShapeResult FitEventShapes(const std::vector<double>& time_s,
-                                const std::vector<double>& height_m,
-                                const std::vector<bool>& contact,
-                                const std::vector<bool>& observed,
-                                const std::vector<ContactChange>& changes, double clearance_m,
-                                const EventShapeOptions& options);
+// One foot's series: `height_m` its height per frame (any datum), `contact` the cleaned-up
+// per-frame state, `observed` whether the foot was seen in each frame (empty: everywhere; an
+// event whose window holds a frame not seen keeps its fallback), `changes` its contact
+// changes, `clearance_m` the foot's height excursion above its stance level.
+struct FootEventSeries {
+  std::vector<double> height_m;
+  std::vector<bool> contact, observed;
+  std::vector<ContactChange> changes;
+  double clearance_m = 0;
+};
+
+// Every foot of the trial at once: one shape per event type, shared by the lift-offs (and,
+// separately, the touchdowns) of all the feet. The feet of one animal walking one gait swing
+// alike, and a short clip has too few events per foot to pin a shape at a low frame rate (two
+// strides at 30 fps: two touchdowns a foot, under `min_events`) where the pooled events are
+// enough. Returns one result per foot, in order; `time_s` evenly spaced.
+std::vector<EventShapeResult> FitEventShapes(const std::vector<double>& time_s,
+                                             const std::vector<FootEventSeries>& feet,
+                                             const EventShapeOptions& options);
 
 }  // namespace gaitkit

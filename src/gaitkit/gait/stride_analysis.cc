@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <sstream>
 
 #include "gaitkit/gait/frame_interpolation.h"
@@ -153,7 +152,6 @@ std::string Mm(double m) {
   return o.str();
 }
 
-
 // Named steps of AnalyseGait (below), in the order it runs them.
 
 void CheckGaitInput(const GaitInput& input) {
@@ -195,7 +193,8 @@ void LevelFloor(const GaitInput& input, const GaitOptions& options, GaitAnalysis
         footprints.push_back(p);
     }
     out->floor = FitFloorLine(footprints, options.floor);
-    if (!out->floor.determined || out->floor.footprints == 2) out->warnings.push_back(out->floor.note);
+    if (!out->floor.determined || out->floor.footprints == 2)
+      out->warnings.push_back(out->floor.note);
   } else {
     out->floor.note = "floor levelling off: the sagittal X axis is taken as the floor";
   }
@@ -216,31 +215,31 @@ void LevelFloor(const GaitInput& input, const GaitOptions& options, GaitAnalysis
 }
 
 // Contacts of each leg on its levelled foot path; a foot seen too rarely gets none.
-std::vector<std::vector<Phase>> DetectLegContacts(const GaitInput& input, const GaitOptions& options,
-                                                  const Clip& clip, GaitAnalysis* out) {
+std::vector<std::vector<Phase>> DetectLegContacts(const GaitInput& input,
+                                                  const GaitOptions& options, const Clip& clip,
+                                                  GaitAnalysis* out) {
   std::vector<std::vector<Phase>> phases;
   const int margin = options.event_margin_frames;
-  // Each foot's contacts on their own thread (the event-shape fit is most of the gait stage,
-  // and the feet share nothing); the results are gathered in leg order.
+  // The measured feet's contacts together: their events share one event shape.
   std::vector<LegGait> gaits(input.legs.size());
-  std::vector<std::future<ContactEvents>> contacts(input.legs.size());
+  std::vector<std::vector<Eigen::Vector2d>> measured_feet;
+  std::vector<std::vector<bool>> measured_seen;
   for (std::size_t l = 0; l < input.legs.size(); ++l) {
     const LegTrack& leg = input.legs[l];
     LegGait& g = gaits[l];
     g.name = leg.name;
     for (const Eigen::Vector2d& p : leg.foot_m) g.foot_m.push_back(out->floor.Level(p));
     g.foot_measured = ObservedFraction(leg) >= options.min_observed_fraction;
-    if (g.foot_measured) {
-      contacts[l] = std::async(std::launch::async, [&input, &g, &options, &leg] {
-        return DetectContacts(input.time_s, g.foot_m, options.contact, leg.observed);
-      });
-    }
+    if (g.foot_measured) measured_feet.push_back(g.foot_m), measured_seen.push_back(leg.observed);
   }
+  std::vector<ContactEvents> contacts =
+      DetectContactsOfFeet(input.time_s, measured_feet, options.contact, measured_seen);
+  std::size_t next_measured = 0;
   for (std::size_t l = 0; l < input.legs.size(); ++l) {
     const LegTrack& leg = input.legs[l];
     LegGait& g = gaits[l];
     if (g.foot_measured) {
-      g.contacts = contacts[l].get();
+      g.contacts = std::move(contacts[next_measured++]);
     } else {
       // No events from a guessed foot: the whole clip is one swing-less, stance-less phase.
       g.contacts.contact.assign(input.time_s.size(), false);
@@ -327,13 +326,12 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
       // The hip's displacement only from hips the markers placed at both touchdowns (stress
       // seed 7 scene 2: a hip bridged 30 mm behind the truth as the bird came into view made
       // one stride's velocity 8.7 % low, silently); else not measured.
-      s.velocity_m_s =
-          clip.Observed(out->hip_observed, s.touchdown_s, margin) &&
-                  clip.Observed(out->hip_observed, s.next_touchdown_s, margin)
-              ? (InterpolateFrames(input.time_s, out->hip_m, s.next_touchdown_s).x() -
-                 InterpolateFrames(input.time_s, out->hip_m, s.touchdown_s).x()) /
-                    s.duration_s
-              : kNaN;
+      s.velocity_m_s = clip.Observed(out->hip_observed, s.touchdown_s, margin) &&
+                               clip.Observed(out->hip_observed, s.next_touchdown_s, margin)
+                           ? (InterpolateFrames(input.time_s, out->hip_m, s.next_touchdown_s).x() -
+                              InterpolateFrames(input.time_s, out->hip_m, s.touchdown_s).x()) /
+                                 s.duration_s
+                           : kNaN;
       s.double_support_fraction = DoubleSupportFraction(input, phases, clip, margin, s);
       s.touchdown_by_threshold = before.ends_by_threshold;
       s.liftoff_by_threshold = a.ends_by_threshold;
@@ -432,8 +430,7 @@ void SummariseLegs(const GaitInput& input, const GaitOptions& options,
       }
       status << "the foot never touched down in the " << n << " frames (it never stayed below "
              << Mm(g.contacts.height_on_m) << " mm above its floor line while slower than "
-             << Mm(g.contacts.speed_on_m_s) << " mm/s; its slowest was " << Mm(slowest)
-             << " mm/s";
+             << Mm(g.contacts.speed_on_m_s) << " mm/s; its slowest was " << Mm(slowest) << " mm/s";
       if (out->floor.determined && std::isfinite(low))
         status << ", its observed low point " << Mm(low) << " mm above the floor";
       status << ")";
@@ -462,8 +459,7 @@ void SummariseLegs(const GaitInput& input, const GaitOptions& options,
 
 // A foot cannot stand below the floor: an observed foot far under the floor line means the
 // line is wrong (mid-air footprints, a bridged path), and every event of that foot with it.
-void CheckFloorAgainstFeet(const GaitInput& input, const GaitOptions& options,
-                           GaitAnalysis* out) {
+void CheckFloorAgainstFeet(const GaitInput& input, const GaitOptions& options, GaitAnalysis* out) {
   if (!options.level_floor) return;
   for (std::size_t l = 0; l < input.legs.size(); ++l) {
     if (!out->legs[l].foot_measured) continue;
@@ -514,9 +510,8 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
       << " timed by the foot's speed alone (its height did not show the moment), which can be "
       << "about a frame (" << dt * 1e3 << " ms) off"
       << (unseen ? ", and by the frames beside it where the foot was not seen, as counted" : "")
-      << ": its duration (" << s.duration_s
-      << " s), frequency and velocity may be off by up to " << std::lround(100 * duration_share)
-      << " %";
+      << ": its duration (" << s.duration_s << " s), frequency and velocity may be off by up to "
+      << std::lround(100 * duration_share) << " %";
     if (touchdown + liftoff > 0) w << ", its duty factor by up to " << duty_shift;
     w << " (a higher frame rate, or the foot seen around its events, narrows it)";
     out->warnings.push_back(w.str());
@@ -550,9 +545,9 @@ void GaitOptions::Check() const {
   floor.Check();
   plausibility.Check();
   gaitkit::Check(event_margin_frames >= 1, "gait options: event_margin_frames must be >= 1");
-  gaitkit::Check(min_observed_fraction >= 0 && min_observed_fraction <= 1 &&
-                     floor_below_tolerance_m > 0,
-                 "gait options: expected min_observed_fraction in [0, 1] and a floor tolerance > 0");
+  gaitkit::Check(
+      min_observed_fraction >= 0 && min_observed_fraction <= 1 && floor_below_tolerance_m > 0,
+      "gait options: expected min_observed_fraction in [0, 1] and a floor tolerance > 0");
 }
 
 MeanSd MeanAndSd(const std::vector<double>& values) {
@@ -583,8 +578,9 @@ GaitAnalysis AnalyseGait(const GaitInput& input, const GaitOptions& options) {
   for (int d : dropped) out.dropped_strides += d;
   std::vector<std::string> names;
   for (const LegTrack& leg : input.legs) names.push_back(leg.name);
-  CheckStridesAgainstBody(names, input.time_s, out.hip_m, out.hip_observed, input.right_to_left ? -1.0 : 1.0,
-                          options.plausibility, &out.strides, &out.kept_out, &out.warnings);
+  CheckStridesAgainstBody(names, input.time_s, out.hip_m, out.hip_observed,
+                          input.right_to_left ? -1.0 : 1.0, options.plausibility, &out.strides,
+                          &out.kept_out, &out.warnings);
   CheckStrides(names, options.contact.min_phase_s, clip.dt(), options.plausibility, &out.strides,
                &out.kept_out, &out.warnings);
   VelocityNotMeasuredWarnings(names, out.strides, &out.warnings);
