@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -87,8 +88,9 @@ struct Gaussian {
   }
 };
 
+// `right` is the right (second) foot's profile where it differs from the left's.
 GaitInput BuildWalk(const Walk& w, Profile profile, double fps, double duration_s,
-                    double noise_m) {
+                    double noise_m, std::optional<Profile> right = std::nullopt) {
   GaitInput in;
   Gaussian noise;
   const int frames = static_cast<int>(std::round(duration_s * fps)) + 1;
@@ -97,7 +99,7 @@ GaitInput BuildWalk(const Walk& w, Profile profile, double fps, double duration_
     LegTrack leg;
     leg.name = l == 0 ? "left" : "right";
     for (double t : in.time_s) {
-      leg.foot_m.push_back(Foot(w, profile, l, t) +
+      leg.foot_m.push_back(Foot(w, l == 1 && right ? *right : profile, l, t) +
                            noise_m * Eigen::Vector2d(noise.Draw(), noise.Draw()));
       leg.hip_m.emplace_back(w.stride_m / w.period_s * t, 0.1);
     }
@@ -201,6 +203,50 @@ TEST_P(SwingProfileTest, EventsAndDutyFactor) {
                 Name(profile), fps, noise_m * 1e3, worst * 1e3, target * 1e3, worst_duty);
   }
   EXPECT_LE(worst_duty, duty_limit) << Name(profile) << " at " << fps << " fps";
+}
+
+// The event shape is shared by the feet (event_shape_fit.h), unless each foot has events
+// enough of its own and the frames say the feet differ. Feet that meet the ground differently
+// (a limp, a robot's two builds of foot): the left lands with sin², the right with a linear
+// descent, 2 s of walk (4-5 events of each type a foot). One shape for both put the sin² foot
+// off by 4.3-5.4 ms at 60-240 fps noise-free (duty 0.0095-0.0152); its own shape, 0.05-1.75 ms.
+// Checked like the single-profile cases: the target (half a frame + 3 ms, duty 0.015) from
+// 60 fps up, except the linear descent at 120 fps with noise (7.6 ms, as with one profile);
+// at 30 fps the known-shortfall limits (a frame + 3 ms, duty 0.04: 0.015-0.023 today).
+TEST(SwingProfileFeetTest, FeetOfTwoShapes) {
+  const Walk w;
+  for (double fps : {30.0, 60.0, 120.0, 240.0}) {
+    for (double noise_m : {kNoiseFreeM, kNoiseM}) {
+      const GaitInput input = BuildWalk(w, Profile::kSin2, fps, 2.0, noise_m,
+                                        Profile::kLinearDescent);
+      const GaitAnalysis a = AnalyseGait(input, GaitOptions{});
+      double worst[2] = {0, 0}, worst_duty[2] = {0, 0};
+      for (const Stride& s : a.strides) {
+        for (const auto& [t, touchdown] :
+             {std::pair{s.touchdown_s, true}, {s.liftoff_s, false}, {s.next_touchdown_s, true}})
+          worst[s.leg] =
+              std::max(worst[s.leg], std::abs(t - NearestTruth(w, s.leg, t, touchdown)));
+        worst_duty[s.leg] = std::max(worst_duty[s.leg], std::abs(s.duty_factor - w.duty));
+      }
+      std::printf("[ two feet ] %5.0f fps noise %.1f mm: sin2 foot worst %5.2f ms duty %.4f, "
+                  "linear foot worst %5.2f ms duty %.4f (limit %.2f ms)\n",
+                  fps, noise_m * 1e3, worst[0] * 1e3, worst_duty[0], worst[1] * 1e3,
+                  worst_duty[1], (0.5 / fps + 3e-3) * 1e3);
+      ASSERT_GE(a.strides.size(), 4u) << fps << " fps";
+      const bool low = fps < 60;
+      for (int leg = 0; leg < 2; ++leg) {
+        const bool shortfall = low || (leg == 1 && noise_m > 0 && fps == 120);
+        EXPECT_LE(worst[leg], (shortfall ? 1.0 : 0.5) / fps + 3e-3)
+            << "leg " << leg << " at " << fps << " fps, noise " << noise_m * 1e3 << " mm";
+        EXPECT_LE(worst_duty[leg], low ? 0.04 : 0.015)
+            << "leg " << leg << " at " << fps << " fps, noise " << noise_m * 1e3 << " mm";
+        // Noise-free from 120 fps each foot's own shape is exact (one profile: 0.05-0.17 ms).
+        if (fps >= 120 && noise_m == kNoiseFreeM) {
+          EXPECT_LE(worst[leg], 1e-3) << fps << " fps";
+        }
+      }
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -124,6 +124,43 @@ double SharedSse(const std::vector<Window>& ws, const Shape& s, const std::vecto
   return sse;
 }
 
+// One window's share of the normal equations of (A, C) for an event at `event_s`.
+struct AmplitudeNormal {
+  Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();
+  int n = 0;  // frames in the air
+  AmplitudeNormal Plus(const AmplitudeNormal& o) const { return {m + o.m, r + o.r, n + o.n}; }
+  AmplitudeNormal Minus(const AmplitudeNormal& o) const { return {m - o.m, r - o.r, n - o.n}; }
+};
+
+AmplitudeNormal WindowNormal(const Window& w, double p, double event_s, double scale_s) {
+  AmplitudeNormal out;
+  for (std::size_t i = 0; i < w.t.size(); ++i) {
+    const double u = w.sign * (w.t[i] - event_s) / scale_s;
+    if (u <= 0) continue;
+    const double f = std::pow(u, p);
+    const Eigen::Vector2d g(f, f * u);
+    out.m += g * g.transpose(), out.r += w.h[i] * g;
+    ++out.n;
+  }
+  return out;
+}
+
+AmplitudeNormal Sum(const std::vector<AmplitudeNormal>& parts) {
+  AmplitudeNormal total;
+  for (const AmplitudeNormal& p : parts) total = total.Plus(p);
+  return total;
+}
+
+// The residual of (A, C) solved by least squares from the pooled normal equations, `hh` the
+// sum of every window frame's squared height; infinite where FitSharedAmplitudes fails.
+double ProjectedSse(const AmplitudeNormal& total, double hh) {
+  if (total.n < 4) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d x = total.m.ldlt().solve(total.r);
+  if (!x.allFinite() || !(x(0) > 0)) return std::numeric_limits<double>::infinity();
+  return hh - total.r.dot(x);
+}
+
 // The least residuals of the shape with every event held at its fallback (√h) time: the
 // exponent on the same grid, (A, C) by least squares.
 double FallbackSse(const std::vector<Window>& ws, const std::vector<double>& times,
@@ -216,26 +253,27 @@ FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions&
             [&](const FitResult& a, const FitResult& b) { return posterior(a) < posterior(b); });
   // Variable projection: (A, C) solved for any set of event times, so the residual is a
   // function of the times alone; each time in turn is searched on a half-frame grid and
-  // refined (coordinate descent), from the one-term fit's times.
-  auto pooled_sse = [&](Shape s, const std::vector<double>& times) {
-    if (!FitSharedAmplitudes(ws, times, scale_s, &s))
-      return std::numeric_limits<double>::infinity();
-    double total = 0;
-    for (std::size_t k = 0; k < ws.size(); ++k) total += WindowSse(ws[k], s, times[k], scale_s);
-    return total;
-  };
+  // refined (coordinate descent), from the one-term fit's times. The residual given the
+  // times is Σh² − rᵀM⁻¹r over the normal equations (M, r) of (A, C), and moving one event
+  // changes only its own window's share of them: each step costs one window, not the trial
+  // (pooled over the feet and a long clip's strides, 40+ windows).
+  double hh = 0;
+  for (const Window& w : ws)
+    for (double h : w.h) hh += h * h;
   for (std::size_t i = 0; i < by_p.size(); ++i) {
     FitResult r = by_p[i];
     r.sse = score(r.shape, &r.event_s);
     std::vector<double> times = r.event_s;
-    double sse = pooled_sse(r.shape, times);
+    std::vector<AmplitudeNormal> parts;
+    for (std::size_t k = 0; k < ws.size(); ++k)
+      parts.push_back(WindowNormal(ws[k], r.shape.p, times[k], scale_s));
+    double sse = ProjectedSse(Sum(parts), hh);
     for (int sweep = 0; sweep < 4 && std::isfinite(sse); ++sweep) {
       double moved = 0;
       for (std::size_t k = 0; k < ws.size(); ++k) {
+        const AmplitudeNormal others = Sum(parts).Minus(parts[k]);
         auto f = [&](double t) {
-          std::vector<double> trial = times;
-          trial[k] = t;
-          return pooled_sse(r.shape, trial);
+          return ProjectedSse(others.Plus(WindowNormal(ws[k], r.shape.p, t, scale_s)), hh);
         };
         double best_t = times[k], best_v = sse;
         for (double t = ws[k].lo_s; t <= ws[k].hi_s + 1e-12; t += dt / 2) {
@@ -245,8 +283,15 @@ FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions&
         best_t = Refine(f, best_t, dt / 2, ws[k].lo_s, ws[k].hi_s, &best_v);
         moved = std::max(moved, std::abs(best_t - times[k]));
         times[k] = best_t, sse = best_v;
+        parts[k] = WindowNormal(ws[k], r.shape.p, best_t, scale_s);
       }
       if (moved < dt / 100) break;
+    }
+    // The residual itself, not the projection's difference of sums, for the comparisons.
+    if (std::isfinite(sse)) {
+      Shape s = r.shape;
+      sse = FitSharedAmplitudes(ws, times, scale_s, &s) ? SharedSse(ws, s, times, scale_s)
+                                                        : std::numeric_limits<double>::infinity();
     }
     Shape s = r.shape;
     if (std::isfinite(sse) && sse < r.sse && FitSharedAmplitudes(ws, times, scale_s, &s)) {
@@ -336,9 +381,12 @@ void AddWindows(const std::vector<double>& time_s, const FootEventSeries& foot, 
 
 // One type's shared fit: the events' times where the shape applies (`used`).
 struct TypeFit {
-  bool used = false;
+  bool fitted = false;  // a shape was fitted (enough events and frames)
+  bool used = false;    // and its times replace the fallback's
   std::vector<double> event_s;
   double exponent = 0, f_ratio = 0;
+  double sse = 0;  // the fitted shape's residuals, over `points` window frames
+  int points = 0;
 };
 
 TypeFit FitType(const std::vector<Window>& ws, const std::vector<FootEventSeries>& feet,
@@ -375,12 +423,55 @@ TypeFit FitType(const std::vector<Window>& ws, const std::vector<FootEventSeries
   if (dof < 1) return out;
   const double held_sse = FallbackSse(ws, fallback, options, scale_s);
   const double free_sse = SharedSse(ws, fit.shape, fit.event_s, scale_s);
+  out.fitted = true, out.sse = free_sse, out.points = points;
   const double f = (held_sse - free_sse) / events / std::max(free_sse / dof, 1e-300);
   const double f_critical = FQuantile99(events, dof);
   out.f_ratio = f / f_critical;
   if (!(f > f_critical)) return out;
   out.used = true, out.event_s = fit.event_s, out.exponent = fit.shape.p;
   return out;
+}
+
+// Windows of one type timed by one shape: their indices and the fit.
+struct ShapeGroup {
+  std::vector<int> windows;
+  TypeFit fit;
+};
+
+// One type's windows over all the feet: one shape shared by the feet, or one per foot where
+// every foot has `min_events` events of its own and the frames reject the shared shape (an F
+// test at 1 %, 3 parameters per extra shape: a limp, a robot's two builds of foot). A foot
+// short of events borrows the others' shape; feet that swing alike keep the one shape.
+std::vector<ShapeGroup> FitTypeOverFeet(const std::vector<Window>& ws,
+                                        const std::vector<FootEventSeries>& feet,
+                                        const EventShapeOptions& options, double dt) {
+  ShapeGroup pooled;
+  for (std::size_t k = 0; k < ws.size(); ++k) pooled.windows.push_back(static_cast<int>(k));
+  pooled.fit = FitType(ws, feet, options, dt);
+  std::vector<ShapeGroup> separate;
+  for (std::size_t k = 0; k < ws.size(); ++k) {
+    auto g = std::find_if(separate.begin(), separate.end(), [&](const ShapeGroup& x) {
+      return ws[x.windows.front()].foot == ws[k].foot;
+    });
+    if (g == separate.end()) g = separate.insert(separate.end(), ShapeGroup{});
+    g->windows.push_back(static_cast<int>(k));
+  }
+  if (!pooled.fit.fitted || separate.size() < 2) return {pooled};
+  double sse = 0;
+  int points = 0;
+  for (ShapeGroup& g : separate) {
+    if (static_cast<int>(g.windows.size()) < options.min_events) return {pooled};
+    std::vector<Window> own;
+    for (int k : g.windows) own.push_back(ws[k]);
+    g.fit = FitType(own, feet, options, dt);
+    if (!g.fit.fitted) return {pooled};
+    sse += g.fit.sse, points += g.fit.points;
+  }
+  const int groups = static_cast<int>(separate.size()), events = static_cast<int>(ws.size());
+  const int extra = 3 * (groups - 1), dof = points - 3 * groups - events;
+  if (dof < 1) return {pooled};
+  const double f = (pooled.fit.sse - sse) / extra / std::max(sse / dof, 1e-300);
+  return f > FQuantile99(extra, dof) ? separate : std::vector<ShapeGroup>{pooled};
 }
 
 }  // namespace
@@ -401,21 +492,26 @@ std::vector<EventShapeResult> FitEventShapes(const std::vector<double>& time_s,
     AddWindows(time_s, feet[f], static_cast<int>(f), options, by_type);
   // The two types on their own threads (the fit is most of the gait stage, and they share
   // nothing), merged in order.
-  auto lift_offs =
-      std::async(std::launch::async, [&] { return FitType(by_type[0], feet, options, dt); });
-  const TypeFit touchdowns = FitType(by_type[1], feet, options, dt);
-  const TypeFit fits[2] = {lift_offs.get(), touchdowns};
+  auto lift_offs = std::async(std::launch::async,
+                              [&] { return FitTypeOverFeet(by_type[0], feet, options, dt); });
+  const std::vector<ShapeGroup> touchdowns = FitTypeOverFeet(by_type[1], feet, options, dt);
+  const std::vector<ShapeGroup> fits[2] = {lift_offs.get(), touchdowns};
   for (int type = 0; type < 2; ++type) {
-    const TypeFit& fit = fits[type];
-    for (EventShapeResult& r : out) {
-      (type == 0 ? r.liftoff_f_ratio : r.touchdown_f_ratio) = fit.f_ratio;
-      if (fit.used) (type == 0 ? r.liftoff_exponent : r.touchdown_exponent) = fit.exponent;
-    }
-    if (!fit.used) continue;
-    for (std::size_t i = 0; i < fit.event_s.size(); ++i) {
-      const Window& w = by_type[type][i];
-      out[w.foot].time_s[w.change] = fit.event_s[i];
-      out[w.foot].refined[w.change] = true;
+    for (const ShapeGroup& g : fits[type]) {
+      const TypeFit& fit = g.fit;
+      for (int k : g.windows) {
+        const Window& w = by_type[type][k];
+        EventShapeResult& r = out[w.foot];
+        (type == 0 ? r.liftoff_f_ratio : r.touchdown_f_ratio) = fit.f_ratio;
+        if (!fit.used) continue;
+        (type == 0 ? r.liftoff_exponent : r.touchdown_exponent) = fit.exponent;
+      }
+      if (!fit.used) continue;
+      for (std::size_t i = 0; i < g.windows.size(); ++i) {
+        const Window& w = by_type[type][g.windows[i]];
+        out[w.foot].time_s[w.change] = fit.event_s[i];
+        out[w.foot].refined[w.change] = true;
+      }
     }
   }
   return out;

@@ -59,7 +59,8 @@ struct ContactChange {
 struct EventShapeResult {
   std::vector<double> time_s;  // per change
   std::vector<bool> refined;   // false where the fallback stands
-  // The fitted exponent p of the lift-offs and of the touchdowns (0 where none was fitted).
+  // The fitted exponent p of the shape that timed this foot's lift-offs and of its touchdowns
+  // (shared or its own; 0 where none was fitted).
   double liftoff_exponent = 0, touchdown_exponent = 0;
   // The F statistic of the free times against the fallback times held, over its 1 % critical
   // value (0 where not fitted): the shape's times are used above 1.
@@ -81,7 +82,10 @@ struct FootEventSeries {
 // separately, the touchdowns) of all the feet. The feet of one animal walking one gait swing
 // alike, and a short clip has too few events per foot to pin a shape at a low frame rate (two
 // strides at 30 fps: two touchdowns a foot, under `min_events`) where the pooled events are
-// enough. Returns one result per foot, in order; `time_s` evenly spaced.
+// enough. Where every foot has `min_events` of its own and an F test (1 %) rejects the shared
+// shape against one per foot, each foot gets its own (a limp; a robot's two builds of foot:
+// one shape for a sin² and a linearly landing foot put the sin² foot's events 4-5 ms off at
+// 60-240 fps). Returns one result per foot, in order; `time_s` evenly spaced.
 std::vector<EventShapeResult> FitEventShapes(const std::vector<double>& time_s,
                                              const std::vector<FootEventSeries>& feet,
                                              const EventShapeOptions& options);
