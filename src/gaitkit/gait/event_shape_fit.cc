@@ -6,6 +6,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <optional>
 
 #include "gaitkit/util/stats.h"
 
@@ -40,31 +41,62 @@ double WindowSse(const Window& w, const Shape& s, double event_s, double scale_s
   return sse;
 }
 
-// (A, C) pooled over every window by least squares given p and the event times. Two terms:
-// a third, u^(p+2), fitted a noise-free sin² bend better (events within 0.6 ms instead of
-// 2.6 ms at 60-240 fps) but followed the noise of a real path (events up to 15 ms off at
-// 0.3 mm of noise), so it is not used.
-bool FitSharedAmplitudes(const std::vector<Window>& ws, const std::vector<double>& event_s,
-                         double scale_s, Shape* s) {
+// One window's share of the normal equations of (A, C) for an event at `event_s`.
+struct AmplitudeNormal {
   Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
   Eigen::Vector2d r = Eigen::Vector2d::Zero();
-  int n = 0;
-  for (std::size_t k = 0; k < ws.size(); ++k) {
-    const Window& w = ws[k];
-    for (std::size_t i = 0; i < w.t.size(); ++i) {
-      const double u = w.sign * (w.t[i] - event_s[k]) / scale_s;
-      if (u <= 0) continue;
-      const double f = std::pow(u, s->p);
-      const Eigen::Vector2d g(f, f * u);
-      m += g * g.transpose(), r += w.h[i] * g;
-      ++n;
-    }
+  int n = 0;  // frames in the air
+  AmplitudeNormal Plus(const AmplitudeNormal& o) const { return {m + o.m, r + o.r, n + o.n}; }
+  AmplitudeNormal Minus(const AmplitudeNormal& o) const { return {m - o.m, r - o.r, n - o.n}; }
+};
+
+AmplitudeNormal WindowNormal(const Window& w, double p, double event_s, double scale_s) {
+  AmplitudeNormal out;
+  for (std::size_t i = 0; i < w.t.size(); ++i) {
+    const double u = w.sign * (w.t[i] - event_s) / scale_s;
+    if (u <= 0) continue;
+    const double f = std::pow(u, p);
+    const Eigen::Vector2d g(f, f * u);
+    out.m += g * g.transpose(), out.r += w.h[i] * g;
+    ++out.n;
   }
-  if (n < 4) return false;
-  const Eigen::Vector2d x = m.ldlt().solve(r);
-  if (!x.allFinite()) return false;
-  s->a = x(0), s->c = x(1);
-  return s->a > 0;
+  return out;
+}
+
+AmplitudeNormal Sum(const std::vector<AmplitudeNormal>& parts) {
+  AmplitudeNormal total;
+  for (const AmplitudeNormal& p : parts) total = total.Plus(p);
+  return total;
+}
+
+// (A, C) by least squares from the pooled normal equations: none with fewer than 4 frames in
+// the air, or where A is not positive. Two terms: a third, u^(p+2), fitted a noise-free sin²
+// bend better (events within 0.6 ms instead of 2.6 ms at 60-240 fps) but followed the noise of
+// a real path (events up to 15 ms off at 0.3 mm of noise), so it is not used.
+std::optional<Eigen::Vector2d> SolveAmplitudes(const AmplitudeNormal& total) {
+  if (total.n < 4) return std::nullopt;
+  const Eigen::Vector2d x = total.m.ldlt().solve(total.r);
+  if (!x.allFinite() || !(x(0) > 0)) return std::nullopt;
+  return x;
+}
+
+// (A, C) pooled over every window given p and the event times.
+bool FitSharedAmplitudes(const std::vector<Window>& ws, const std::vector<double>& event_s,
+                         double scale_s, Shape* s) {
+  AmplitudeNormal total;
+  for (std::size_t k = 0; k < ws.size(); ++k)
+    total = total.Plus(WindowNormal(ws[k], s->p, event_s[k], scale_s));
+  const std::optional<Eigen::Vector2d> x = SolveAmplitudes(total);
+  if (!x) return false;
+  s->a = (*x)(0), s->c = (*x)(1);
+  return true;
+}
+
+// The residual of those amplitudes given the pooled normal equations, `hh` the sum of every
+// window frame's squared height (Σh² − rᵀx at the least-squares x).
+double ProjectedSse(const AmplitudeNormal& total, double hh) {
+  const std::optional<Eigen::Vector2d> x = SolveAmplitudes(total);
+  return x ? hh - total.r.dot(*x) : std::numeric_limits<double>::infinity();
 }
 
 // Golden-section refinement of a 1-D function around `x` within ±`half` (and [lo, hi]).
@@ -122,43 +154,6 @@ double SharedSse(const std::vector<Window>& ws, const Shape& s, const std::vecto
   double sse = 0;
   for (std::size_t k = 0; k < ws.size(); ++k) sse += WindowSse(ws[k], s, times[k], scale_s);
   return sse;
-}
-
-// One window's share of the normal equations of (A, C) for an event at `event_s`.
-struct AmplitudeNormal {
-  Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d r = Eigen::Vector2d::Zero();
-  int n = 0;  // frames in the air
-  AmplitudeNormal Plus(const AmplitudeNormal& o) const { return {m + o.m, r + o.r, n + o.n}; }
-  AmplitudeNormal Minus(const AmplitudeNormal& o) const { return {m - o.m, r - o.r, n - o.n}; }
-};
-
-AmplitudeNormal WindowNormal(const Window& w, double p, double event_s, double scale_s) {
-  AmplitudeNormal out;
-  for (std::size_t i = 0; i < w.t.size(); ++i) {
-    const double u = w.sign * (w.t[i] - event_s) / scale_s;
-    if (u <= 0) continue;
-    const double f = std::pow(u, p);
-    const Eigen::Vector2d g(f, f * u);
-    out.m += g * g.transpose(), out.r += w.h[i] * g;
-    ++out.n;
-  }
-  return out;
-}
-
-AmplitudeNormal Sum(const std::vector<AmplitudeNormal>& parts) {
-  AmplitudeNormal total;
-  for (const AmplitudeNormal& p : parts) total = total.Plus(p);
-  return total;
-}
-
-// The residual of (A, C) solved by least squares from the pooled normal equations, `hh` the
-// sum of every window frame's squared height; infinite where FitSharedAmplitudes fails.
-double ProjectedSse(const AmplitudeNormal& total, double hh) {
-  if (total.n < 4) return std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d x = total.m.ldlt().solve(total.r);
-  if (!x.allFinite() || !(x(0) > 0)) return std::numeric_limits<double>::infinity();
-  return hh - total.r.dot(x);
 }
 
 // The least residuals of the shape with every event held at its fallback (√h) time: the
@@ -287,15 +282,12 @@ FitResult FitSharedShape(const std::vector<Window>& ws, const EventShapeOptions&
       }
       if (moved < dt / 100) break;
     }
-    // The residual itself, not the projection's difference of sums, for the comparisons.
-    if (std::isfinite(sse)) {
-      Shape s = r.shape;
-      sse = FitSharedAmplitudes(ws, times, scale_s, &s) ? SharedSse(ws, s, times, scale_s)
-                                                        : std::numeric_limits<double>::infinity();
-    }
+    // Kept where it beats the one-term fit, compared by the residual itself (not the
+    // projection's difference of sums).
     Shape s = r.shape;
-    if (std::isfinite(sse) && sse < r.sse && FitSharedAmplitudes(ws, times, scale_s, &s)) {
-      r.shape = s, r.sse = sse, r.event_s = times;
+    if (std::isfinite(sse) && FitSharedAmplitudes(ws, times, scale_s, &s)) {
+      sse = SharedSse(ws, s, times, scale_s);
+      if (sse < r.sse) r.shape = s, r.sse = sse, r.event_s = times;
     }
     if (best.event_s.empty() || posterior(r) < posterior(best)) best = r;
   }
