@@ -18,7 +18,9 @@ option(GAITKIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF
 # Every dependency is a Debian package; scripts/install_deps.sh installs them.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
+# No videoio in the product: videos are decoded by FFmpeg's libraries (video/frame_reader.h)
+# and encoded by the ffmpeg program; the tests and benches link opencv_videoio themselves.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 find_package(apriltag REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

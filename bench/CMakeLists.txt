@@ -9,8 +9,9 @@ target_link_libraries(fit_bench PRIVATE gaitkit::fit gaitkit::pipeline benchmark
 
 add_executable(run_bench run_bench.cc)
 target_include_directories(run_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(run_bench PRIVATE gaitkit::pipeline benchmark::benchmark gaitkit_options)
+target_link_libraries(run_bench PRIVATE gaitkit::pipeline opencv_videoio benchmark::benchmark
+                      gaitkit_options)
 add_executable(track_bench track_bench.cc)
 target_include_directories(track_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(track_bench PRIVATE gaitkit::pipeline gaitkit::track nlohmann_json::nlohmann_json
-                      benchmark::benchmark gaitkit_options)
+                      opencv_videoio benchmark::benchmark gaitkit_options)

@@ -15,6 +15,7 @@ GAITKIT_PACKAGES=(
   libcli11-dev                       # command line
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # bench/
+  libavformat-dev libavcodec-dev libswscale-dev libavutil-dev  # decoding (video/video_decoder.h)
   ffmpeg                             # overlay.mp4 is encoded by an ffmpeg process (x264 ultrafast); bench/speed.sh
   opencv-doc                         # OpenCV's sample chessboard photos (left*.jpg) + their calibration, for tests
   clang libclang-rt-14-dev llvm      # libFuzzer targets of every text reader (scripts/fuzz.sh); llvm-symbolizer

@@ -6,7 +6,10 @@ function(gaitkit_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main gaitkit_options)
+  # opencv_videoio: tests read and write videos through OpenCV as an independent check of our
+  # own decoder (the product itself no longer links it, video/frame_reader.h).
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} opencv_videoio GTest::gtest_main
+                                        gaitkit_options)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

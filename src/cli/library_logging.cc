@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <opencv2/core/utils/logger.hpp>
 
+#include "gaitkit/video/video_decoder.h"
+
 namespace gaitkit::cli {
 
 void SetLibraryLogging(const char* argv0, bool verbose) {
@@ -12,6 +14,7 @@ void SetLibraryLogging(const char* argv0, bool verbose) {
   // explicit setting in the environment wins (overwrite = 0).
   // AV_LOG_QUIET is -8; AV_LOG_WARNING is 24.
   setenv("OPENCV_FFMPEG_LOGLEVEL", verbose ? "24" : "-8", 0);
+  SetDecoderLogging(verbose);  // our own decoding (video/video_decoder.h)
   // GStreamer's own debug output (its warnings reach OpenCV's logger, silenced below).
   setenv("GST_DEBUG", verbose ? "2" : "0", 0);
   cv::utils::logging::setLogLevel(verbose ? cv::utils::logging::LOG_LEVEL_WARNING

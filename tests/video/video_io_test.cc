@@ -1,23 +1,29 @@
-// The threaded frame reader, the ffmpeg-piped writer and the frame cache: frames come back in
-// order and close to what was written, failures are errors that name the file, and the cache
-// keeps its memory bound.
+// The decoder (FFmpeg's libraries), the threaded frame reader, the ffmpeg-piped writer and the
+// frame cache: frames come back in order, close to what was written and with the pixels OpenCV's
+// VideoCapture gives, failures are errors that name the file, and the cache keeps its memory
+// bound.
 
 #include <gtest/gtest.h>
 #include <sys/mman.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <utility>
 #include <vector>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "camera/temp_dir.h"
+#include "gaitkit/source_paths.h"
 #include "gaitkit/util/error.h"
 #include "gaitkit/video/frame_cache.h"
 #include "gaitkit/video/frame_reader.h"
 #include "gaitkit/video/huge_page_allocator.h"
 #include "gaitkit/video/piped_video_writer.h"
+#include "gaitkit/video/video_decoder.h"
 
 namespace {
 
@@ -89,6 +95,108 @@ INSTANTIATE_TEST_SUITE_P(BgrAndI420, VideoIoPipe, ::testing::Values(false, true)
                          [](const ::testing::TestParamInfo<bool>& p) {
                            return p.param ? "I420" : "Bgr";
                          });
+
+// Runs `command` in a shell and says whether it exited 0 (ffmpeg re-muxing a test clip).
+bool Shell(const std::string& command) { return std::system(command.c_str()) == 0; }
+
+// Our decoder against OpenCV's videoio, the product's reader before issue 14 (and the one
+// everyone's OpenCV scripts use): the same frame count, rate and size, and every pixel of every
+// frame the same (both convert with libswscale's bicubic weights), on the bundled sample and
+// on the pattern clip.
+TEST(VideoDecoder, PixelsAreThoseOfOpenCvsVideoCapture) {
+  const fs::path dir = TempDir(), clip = dir / "clip.mp4";
+  WritePatternClip(clip);
+  const fs::path sample = fs::path(GAITKIT_SOURCE_DIR) / "sample_videos/dove_slow/video.mp4";
+  for (const fs::path& file : {clip, sample}) {
+    gaitkit::VideoDecoder decoder(file);
+    cv::VideoCapture capture(file.string(), cv::CAP_FFMPEG);
+    ASSERT_TRUE(capture.isOpened()) << file;
+    EXPECT_EQ(decoder.width(), capture.get(cv::CAP_PROP_FRAME_WIDTH)) << file;
+    EXPECT_EQ(decoder.height(), capture.get(cv::CAP_PROP_FRAME_HEIGHT)) << file;
+    EXPECT_EQ(decoder.fps(), capture.get(cv::CAP_PROP_FPS)) << file;
+    EXPECT_EQ(decoder.frame_count(), capture.get(cv::CAP_PROP_FRAME_COUNT)) << file;
+    cv::Mat ours, theirs;
+    int frames = 0;
+    for (; decoder.Read(&ours); ++frames) {
+      ASSERT_TRUE(capture.read(theirs)) << file << " frame " << frames;
+      ASSERT_EQ(ours.size(), theirs.size());
+      EXPECT_EQ(cv::norm(ours, theirs, cv::NORM_INF), 0) << file << " frame " << frames;
+    }
+    EXPECT_FALSE(capture.read(theirs)) << file << ": OpenCV reads more frames than we do";
+    EXPECT_EQ(frames, decoder.frame_count()) << file;
+  }
+  fs::remove_all(dir);
+}
+
+// A frame read with no image is decoded (the next ones depend on it) but not converted; the
+// frames after it are still the right ones.
+TEST(VideoDecoder, FramesReadWithoutAnImageKeepTheOrder) {
+  const fs::path dir = TempDir(), clip = dir / "clip.mp4";
+  WritePatternClip(clip);
+  gaitkit::VideoDecoder decoder(clip);
+  cv::Mat frame;
+  int k = 0;
+  for (; decoder.Read(k % 3 == 0 ? &frame : nullptr); ++k) {
+    if (k % 3 == 0) {
+      EXPECT_NEAR(BarLeft(frame), 6 * k, 1) << "frame " << k;
+    }
+  }
+  EXPECT_EQ(k, kFrames);
+  fs::remove_all(dir);
+}
+
+// A phone held sideways writes upright pixels turned a quarter and a display matrix that says
+// so: the frames come out as a player shows them, with width and height swapped. The reference
+// is the ffmpeg program's own output (it applies the matrix by default). (OpenCV 4.6's
+// VideoCapture turns this file the other way: its frames differ from ffmpeg's.)
+TEST(VideoDecoder, TurnedVideoComesOutAsFfmpegShowsIt) {
+  const fs::path dir = TempDir(), clip = dir / "clip.mp4", turned = dir / "turned.mp4",
+                 shown = dir / "shown.ppm";
+  WritePatternClip(clip);
+  ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() +
+                    "' -c copy -metadata:s:v:0 rotate=90 '" + turned.string() + "'"));
+  ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + turned.string() + "' -frames:v 1 '" +
+                    shown.string() + "'"));
+  gaitkit::VideoDecoder plain(clip), decoder(turned);
+  EXPECT_EQ(decoder.width(), kHeight);
+  EXPECT_EQ(decoder.height(), kWidth);
+  cv::Mat upright, ours;
+  int k = 0;
+  for (; plain.Read(&upright); ++k) {
+    ASSERT_TRUE(decoder.Read(&ours)) << "frame " << k;
+    cv::Mat expected;
+    cv::rotate(upright, expected, cv::ROTATE_90_COUNTERCLOCKWISE);  // display matrix: +90 deg
+    ASSERT_EQ(ours.size(), expected.size());
+    EXPECT_EQ(cv::norm(ours, expected, cv::NORM_INF), 0) << "frame " << k;
+    if (k == 0) {
+      const cv::Mat ffmpeg_frame = cv::imread(shown.string());
+      ASSERT_EQ(ffmpeg_frame.size(), ours.size());
+      // ffmpeg's own conversion and turn: the same frame, within its rounding.
+      EXPECT_LE(cv::norm(ours, ffmpeg_frame, cv::NORM_INF), 2);
+    }
+  }
+  EXPECT_EQ(k, kFrames);
+  EXPECT_FALSE(decoder.Read(&ours));
+  fs::remove_all(dir);
+}
+
+// A file cut short whose index is at its start (as a camera that streams its file writes it):
+// it opens, and the frames before the cut come out in order, none skipped, then the end.
+TEST(VideoDecoder, CutFileEndsAtTheCutWithNoFrameSkipped) {
+  const fs::path dir = TempDir(), clip = dir / "clip.mp4", streamed = dir / "streamed.mp4";
+  WritePatternClip(clip);
+  ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() + "' -c copy -movflags +faststart '" +
+                    streamed.string() + "'"));
+  fs::resize_file(streamed, fs::file_size(streamed) * 6 / 10);
+  gaitkit::VideoDecoder decoder(streamed);
+  EXPECT_EQ(decoder.frame_count(), kFrames);  // what the index promised
+  cv::Mat frame;
+  int k = 0;
+  for (; decoder.Read(&frame); ++k) EXPECT_NEAR(BarLeft(frame), 6 * k, 1) << "frame " << k;
+  EXPECT_GT(k, 0);
+  EXPECT_LT(k, kFrames);
+  fs::remove_all(dir);
+}
 
 // The frame allocator (huge_page_allocator.h): a released frame-sized buffer is handed out
 // again (no fresh pages), one still held never is, and small buffers and the pool's bound

@@ -6,4 +6,4 @@ gaitkit_add_library(camera
           scale_plane.cc
           plane_scale_uncertainty.cc
           calibrate_run.cc
-  DEPS gaitkit::util Eigen3::Eigen ${OpenCV_LIBS} apriltag::apriltag)
+  DEPS gaitkit::video gaitkit::util Eigen3::Eigen ${OpenCV_LIBS} apriltag::apriltag)

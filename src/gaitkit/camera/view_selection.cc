@@ -7,11 +7,12 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include <optional>
 #include <set>
 
 #include "gaitkit/util/error.h"
 #include "gaitkit/util/progress.h"
+#include "gaitkit/video/video_decoder.h"
 
 namespace gaitkit {
 namespace {
@@ -123,14 +124,12 @@ CollectedViews CollectVideoViews(const BoardDetector& detector, const std::strin
                                  const VideoSamplingOptions& options) {
   options.Check();
   Check(std::filesystem::exists(video), video + ": file not found");
-  cv::VideoCapture capture;
+  std::optional<VideoDecoder> decoder;
   try {
-    // FFmpeg only: with CAP_ANY a file FFmpeg refuses falls through to the camera backends,
-    // and gPhoto2's USB autodetection leaks (LeakSanitizer, camera_test: 22 KB).
-    capture.open(video, cv::CAP_FFMPEG);
-  } catch (const cv::Exception&) {
+    decoder.emplace(video);
+  } catch (const Error&) {
   }
-  Check(capture.isOpened(), video + ": cannot open the video (not a video or unsupported codec)");
+  Check(decoder.has_value(), video + ": cannot open the video (not a video or unsupported codec)");
   CollectedViews out;
   out.from_video = true;
   struct Candidate {
@@ -139,12 +138,13 @@ CollectedViews CollectVideoViews(const BoardDetector& detector, const std::strin
   };
   std::vector<Candidate> candidates;
   cv::Mat frame, gray;
-  Progress progress("detecting the board", static_cast<int>(capture.get(cv::CAP_PROP_FRAME_COUNT)));
+  Progress progress("detecting the board", decoder->frame_count());
   for (int index = 0;; ++index) {
-    if (!capture.grab()) break;
+    // Frames between the sampled ones are decoded (the codec needs them) but not converted.
+    const bool sampled = index % options.step == 0;
+    if (!decoder->Read(sampled ? &frame : nullptr)) break;
     progress.Update(index);
-    if (index % options.step != 0) continue;
-    if (!capture.retrieve(frame) || frame.empty()) break;
+    if (!sampled) continue;
     if (frame.channels() == 1) {
       gray = frame.clone();
     } else {

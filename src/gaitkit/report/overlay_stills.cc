@@ -4,10 +4,10 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "gaitkit/report/leg_series.h"
 #include "gaitkit/util/error.h"
+#include "gaitkit/video/video_decoder.h"
 
 namespace gaitkit {
 namespace {
@@ -60,15 +60,12 @@ std::vector<OverlayStill> OverlayStills(const TrialFolder& t) {
     still.frame = leg.frame[best];
     still.time_s = leg.time_s[best];
   }
-  // FFmpeg only, as in video/frame_reader.cc: a file FFmpeg refuses must not fall through to
-  // the camera backends (gPhoto2's USB probing leaks).
-  cv::VideoCapture video(t.overlay.string(), cv::CAP_FFMPEG);
-  Check(video.isOpened(), t.overlay.string() + ": cannot be opened as a video");
+  VideoDecoder video(t.overlay);
   const int last = std::max({stills[0].frame, stills[1].frame, stills[2].frame});
   cv::Mat image;
   // Read through rather than seek: H.264 seeking lands on key frames in some builds.
   for (int f = 0; f <= last; ++f) {
-    Check(video.read(image), t.overlay.string() + ": ends before frame " + std::to_string(f) +
+    Check(video.Read(&image), t.overlay.string() + ": ends before frame " + std::to_string(f) +
                                  " (the report needs frame " + std::to_string(last) + ")");
     for (OverlayStill& still : stills) {
       if (still.frame != f) continue;

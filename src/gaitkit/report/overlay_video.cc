@@ -12,6 +12,7 @@
 #include "gaitkit/util/progress.h"
 #include "gaitkit/video/frame_reader.h"
 #include "gaitkit/video/piped_video_writer.h"
+#include "gaitkit/video/video_decoder.h"
 
 namespace gaitkit {
 namespace {
@@ -184,12 +185,12 @@ void CheckVideoFrames(const std::filesystem::path& file, int frames_expected,
   // finished) and a decodable first frame: a full disk or a killed encoder leaves a file that
   // does not open, or indexes fewer frames. Decoding every frame again would cost as much as
   // the tracking's decode (issue 14), for no more certainty.
-  cv::VideoCapture capture(file.string(), cv::CAP_FFMPEG);  // no camera backends, as in FrameReader
   int frames = 0;
-  if (capture.isOpened()) {
-    cv::Mat first;
-    if (capture.read(first) && !first.empty())
-      frames = static_cast<int>(std::lround(capture.get(cv::CAP_PROP_FRAME_COUNT)));
+  try {
+    VideoDecoder decoder(file);
+    if (decoder.Read(nullptr)) frames = decoder.frame_count();
+  } catch (const Error&) {
+    frames = 0;  // does not open: reported below as no frames
   }
   Check(frames == frames_expected,
         shown_name + ": reading it back gives " + std::to_string(frames) + " frames, not the " +

@@ -4,7 +4,6 @@
 #include <deque>
 #include <limits>
 #include <memory>
-#include <opencv2/videoio.hpp>
 #include <optional>
 
 #include "gaitkit/track/color_marker_tracker.h"

@@ -4,23 +4,18 @@
 
 #include "gaitkit/util/error.h"
 #include "gaitkit/video/huge_page_allocator.h"
+#include "gaitkit/video/video_decoder.h"
 
 namespace gaitkit {
 
 FrameReader::FrameReader(const std::filesystem::path& video, int queue_frames)
-    : capacity_(static_cast<std::size_t>(std::max(1, queue_frames))) {
-  // FFmpeg only: with CAP_ANY a file FFmpeg refuses falls through to the camera backends,
-  // and gPhoto2's USB autodetection leaks (LeakSanitizer, video_test: 45 KB from
-  // libusb_get_device_list per refused file); no camera backend reads a video file anyway.
-  capture_.open(video.string(), cv::CAP_FFMPEG);
-  Check(capture_.isOpened(), video.string() +
-                                 ": cannot be opened as a video (corrupt, or a codec FFmpeg does "
-                                 "not know?)");
-  width_ = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
-  height_ = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
-  fps_ = capture_.get(cv::CAP_PROP_FPS);
-  frame_count_ = std::max(0, static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_COUNT)));
-  // From here on only the decoding thread touches capture_.
+    : decoder_(std::make_unique<VideoDecoder>(video)),
+      width_(decoder_->width()),
+      height_(decoder_->height()),
+      frame_count_(decoder_->frame_count()),
+      fps_(decoder_->fps()),
+      capacity_(static_cast<std::size_t>(std::max(1, queue_frames))) {
+  // From here on only the decoding thread touches decoder_.
   thread_ = std::thread(&FrameReader::Decode, this);
 }
 
@@ -40,9 +35,9 @@ void FrameReader::Decode() {
     frame.allocator = HugePageAllocator();
     bool ok = false;
     try {
-      ok = capture_.read(frame) && !frame.empty();
-    } catch (const cv::Exception&) {
-      ok = false;  // a corrupt packet: the video ends here, as for a truncated file
+      ok = decoder_->Read(&frame);  // false at the end, or at a corrupt packet
+    } catch (const std::exception&) {
+      ok = false;  // no memory for the frame: the video ends here, as for a truncated file
     }
     std::unique_lock<std::mutex> lock(mutex_);
     if (!ok) {

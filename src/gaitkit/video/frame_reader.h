@@ -7,16 +7,23 @@
 // Frame buffers come from HugePageAllocator, which reuses released ones: a fresh 2.7 MB
 // buffer per frame page-faults on every write, which was ~10 % of `track`'s CPU on a 720p
 // clip (perf).
+//
+// Decoded by FFmpeg's libraries directly (video_decoder.h), not through OpenCV's videoio
+// (a departure from DESIGN.md's "FFmpeg through OpenCV videoio", issue 14): OpenCV 4.6 gives
+// the decoder two threads whatever the machine (FFmpeg's own choice is cores + 1), copies
+// every converted frame once more, and videoio's libraries cost every process ~0.06 s to load.
 
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <thread>
 
 namespace gaitkit {
+
+class VideoDecoder;
 
 class FrameReader {
  public:
@@ -40,7 +47,7 @@ class FrameReader {
  private:
   void Decode();
 
-  cv::VideoCapture capture_;
+  std::unique_ptr<VideoDecoder> decoder_;
   int width_ = 0, height_ = 0, frame_count_ = 0;
   double fps_ = 0;
   std::size_t capacity_;

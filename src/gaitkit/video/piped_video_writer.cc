@@ -49,57 +49,50 @@ PipedVideoWriter::PipedVideoWriter(const std::filesystem::path& out, cv::Size si
             std::to_string(size.width) + "x" + std::to_string(size.height));
   if (!(fps > 0)) fps = 30.0;
   const std::string ffmpeg = FindProgram("ffmpeg");
-  if (ffmpeg.empty()) {
-    fallback_ = std::make_unique<cv::VideoWriter>(
-        out.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
-    Check(fallback_->isOpened(),
-          out.string() + ": no ffmpeg program on PATH and OpenCV cannot open an H.264 (avc1) "
-                         "writer; install ffmpeg");
-    encoder_ = "OpenCV avc1";
-  } else {
-    // The encoder's messages go to a temporary file (a pipe nobody reads could fill and stall
-    // it); on failure its tail is the error message.
-    std::string log = (std::filesystem::temp_directory_path() / "gaitkit-ffmpeg-XXXXXX").string();
-    const int log_fd = mkstemp(log.data());
-    Check(log_fd >= 0, out.string() + ": cannot create a temporary file for the encoder's log");
-    log_ = log;
-    int fds[2];
-    if (pipe2(fds, O_CLOEXEC) != 0) {
-      close(log_fd);
-      throw Error(out.string() + ": cannot open a pipe to ffmpeg: " + std::strerror(errno));
-    }
-    fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups per 2.7 MB frame; best effort
-    i420_ = options.convert_to_i420;
-    const std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error",
-                                           "-nostats", "-y", "-f", "rawvideo", "-pix_fmt",
-                                           i420_ ? "yuv420p" : "bgr24", "-video_size",
-                                           std::to_string(size.width) + "x" +
-                                               std::to_string(size.height),
-                                           "-framerate", FormatFps(fps), "-i", "pipe:0", "-an",
-                                           "-c:v", "libx264", "-preset", options.preset, "-crf",
-                                           std::to_string(options.crf), "-pix_fmt", "yuv420p",
-                                           "-f", "mp4", out.string()};
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    close(fds[0]);
+  Check(!ffmpeg.empty(), out.string() + ": no ffmpeg program on PATH to encode it; install "
+                                       "ffmpeg (the Debian package ffmpeg)");
+  // The encoder's messages go to a temporary file (a pipe nobody reads could fill and stall
+  // it); on failure its tail is the error message.
+  std::string log = (std::filesystem::temp_directory_path() / "gaitkit-ffmpeg-XXXXXX").string();
+  const int log_fd = mkstemp(log.data());
+  Check(log_fd >= 0, out.string() + ": cannot create a temporary file for the encoder's log");
+  log_ = log;
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) {
     close(log_fd);
-    if (rc != 0) {
-      close(fds[1]);
-      std::filesystem::remove(log_);
-      throw Error(out.string() + ": cannot start " + ffmpeg + ": " + std::strerror(rc));
-    }
-    pid_ = pid, pipe_fd_ = fds[1];
-    encoder_ = "ffmpeg libx264 " + options.preset;
+    throw Error(out.string() + ": cannot open a pipe to ffmpeg: " + std::strerror(errno));
   }
+  fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups per 2.7 MB frame; best effort
+  i420_ = options.convert_to_i420;
+  const std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error",
+                                         "-nostats", "-y", "-f", "rawvideo", "-pix_fmt",
+                                         i420_ ? "yuv420p" : "bgr24", "-video_size",
+                                         std::to_string(size.width) + "x" +
+                                             std::to_string(size.height),
+                                         "-framerate", FormatFps(fps), "-i", "pipe:0", "-an",
+                                         "-c:v", "libx264", "-preset", options.preset, "-crf",
+                                         std::to_string(options.crf), "-pix_fmt", "yuv420p",
+                                         "-f", "mp4", out.string()};
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[0]);
+  close(log_fd);
+  if (rc != 0) {
+    close(fds[1]);
+    std::filesystem::remove(log_);
+    throw Error(out.string() + ": cannot start " + ffmpeg + ": " + std::strerror(rc));
+  }
+  pid_ = pid, pipe_fd_ = fds[1];
+  encoder_ = "ffmpeg libx264 " + options.preset;
   thread_ = std::thread(&PipedVideoWriter::Feed, this);
 }
 
@@ -153,9 +146,7 @@ void PipedVideoWriter::Feed() {
     }
     changed_.notify_all();
     bool ok = true;
-    if (fallback_) {
-      fallback_->write(frame);
-    } else if (i420_) {
+    if (i420_) {
       cv::cvtColor(frame, i420, cv::COLOR_BGR2YUV_I420);  // one (w, h * 3 / 2) plane set
       ok = WriteAll(i420.data, i420.total() * i420.elemSize());
     } else {
@@ -209,11 +200,6 @@ void PipedVideoWriter::Close() {
   changed_.notify_all();
   thread_.join();
   closed_ = true;
-  if (fallback_) {
-    fallback_->release();
-    if (failed_) throw Error(FailureMessage());
-    return;
-  }
   close(pipe_fd_);
   pipe_fd_ = -1;
   int status = 0;

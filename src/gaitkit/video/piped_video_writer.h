@@ -6,9 +6,10 @@
 // threads all overlap. x264's fast presets encode 720p several times faster than the
 // default (`medium`, what OpenCV's writer uses) at a quality that does not matter for a
 // drawing over the video; `ultrafast` halves veryfast's time again (measured on the bench's
-// 720p clip: 3.3 against 8 ms a frame of CPU) for a larger file (~3 Mbit/s). When no `ffmpeg` program is found, OpenCV's writer (in-process,
-// slower) is used instead, with the same output. x264 gives the same bytes for the same
-// frames whatever its thread timing.
+// 720p clip: 3.3 against 8 ms a frame of CPU) for a larger file (~3 Mbit/s). The `ffmpeg`
+// program is required (no fallback to OpenCV's in-process writer: linking OpenCV's videoio
+// cost every gaitkit process ~0.06 s of start-up, issue 14). x264 gives the same bytes for the
+// same frames whatever its thread timing.
 
 #include <condition_variable>
 #include <deque>
@@ -16,7 +17,6 @@
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <string>
 #include <thread>
 
@@ -38,7 +38,7 @@ class PipedVideoWriter {
  public:
   // Starts the encoder writing `out` (overwritten). Frames must be `size` (even width and
   // height, as H.264 4:2:0 needs) and CV_8UC3 BGR. Throws Error naming `out` when no encoder
-  // can be started.
+  // can be started (no ffmpeg on PATH, say).
   PipedVideoWriter(const std::filesystem::path& out, cv::Size size, double fps,
                    const VideoEncoderOptions& options = {});
   ~PipedVideoWriter();  // without Close(): stops the encoder; the file is incomplete
@@ -51,7 +51,7 @@ class PipedVideoWriter {
   // Waits until every frame is encoded and the file is complete; throws Error (with the
   // encoder's message) when it is not.
   void Close();
-  // "ffmpeg libx264 ultrafast" or "OpenCV avc1": what wrote the file.
+  // "ffmpeg libx264 ultrafast": what wrote the file.
   const std::string& encoder() const { return encoder_; }
 
  private:
@@ -64,7 +64,6 @@ class PipedVideoWriter {
   bool i420_ = false;
   std::string encoder_;
   int pid_ = -1, pipe_fd_ = -1;
-  std::unique_ptr<cv::VideoWriter> fallback_;
   std::size_t capacity_;
   std::mutex mutex_;
   std::condition_variable changed_;
