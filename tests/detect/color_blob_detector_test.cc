@@ -15,6 +15,7 @@
 #include "gaitkit/config/subject.h"
 #include "gaitkit/io/trial_tables.h"
 #include "gaitkit/source_paths.h"
+#include "exposure_alpha.h"
 
 namespace gaitkit {
 namespace {
@@ -194,6 +195,58 @@ TEST(ColorBlobDetectorTest, SmallSliverIsNotConfident) {
   EXPECT_LT(sliver[0].minor_ratio, 0.6);
   EXPECT_LT(sliver[0].colour_mass_px, 0.6 * options.expected_area_px);
   EXPECT_LT(sliver[0].confidence, 0.5);
+}
+
+// A dot smeared by the exposure, its colour washed out toward one end (as H.264 at CRF 28-30
+// left a foot's and an ankle's smears in the seed-12 stress_09 and stress_02 scenes): the
+// colour gate passes only the strong end, and the centroid lies behind the dot's centre at
+// mid-exposure. Such a blob (gated area under 0.55 of the dot, colour mass under 0.9) is
+// reported under 0.5; the same smear with its colour even keeps its centre and its
+// confidence. A 10 px dot swept 24 px along x, its centre at mid-exposure at x = 30; washed,
+// its gated area is 0.39 of the dot and its colour mass 0.76, and it lies 4.5 px behind.
+TEST(ColorBlobDetectorTest, SmearWhoseGatePassedOnlyOneEndIsNotConfident) {
+  const cv::Size size(70, 60);
+  const double radius_px = 5, mid_x = 30;
+  const cv::Mat1d alpha =
+      testing::ExposureAlpha(size, {mid_x - 12, 30}, {mid_x + 12, 30}, radius_px);
+  const cv::Vec3d floor(120, 120, 120), marker(0, 200, 0);  // BGR; the marker is HSV hue 60
+  auto frame = [&](double leading_strength) {
+    cv::Mat3b bgr(size);
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        // The colour's strength falls linearly along the smear, to leading_strength at its
+        // leading (right) end.
+        const double t = std::clamp((x - (mid_x - 13)) / 26.0, 0.0, 1.0);
+        const double a = alpha(y, x) * (1 - (1 - leading_strength) * t);
+        const cv::Vec3d c = a * marker + (1 - a) * floor;
+        bgr(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]),
+                              cv::saturate_cast<uchar>(c[2]));
+      }
+    }
+    cv::Mat hsv;
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    return hsv;
+  };
+  ColorBlobOptions options;
+  options.expected_area_px = std::numbers::pi * radius_px * radius_px;
+  options.min_area_px = 5;
+  options.max_area_px = 1000;
+  options.min_circularity = 0.3;
+  const ColorRule green{60, 8, 120, 80};
+  const auto even = DetectColorBlobs(frame(1.0), green, options);
+  ASSERT_EQ(even.size(), 1u);
+  const auto washed = DetectColorBlobs(frame(0.45), green, options);
+  ASSERT_EQ(washed.size(), 1u);
+  std::printf("even: x %.2f area %.2f mass %.2f conf %.2f; washed: x %.2f area %.2f mass %.2f "
+              "conf %.2f (of the dot)\n",
+              even[0].centre_px.x(), even[0].area_px / options.expected_area_px,
+              even[0].colour_mass_px / options.expected_area_px, even[0].confidence,
+              washed[0].centre_px.x(), washed[0].area_px / options.expected_area_px,
+              washed[0].colour_mass_px / options.expected_area_px, washed[0].confidence);
+  EXPECT_NEAR(even[0].centre_px.x(), mid_x, 0.3);
+  EXPECT_GE(even[0].confidence, 0.9);
+  EXPECT_LT(washed[0].centre_px.x(), mid_x - 2);  // behind: a confident point would be wrong
+  EXPECT_LT(washed[0].confidence, 0.5);
 }
 
 }  // namespace

@@ -92,11 +92,10 @@ constexpr Shortfall kShortfalls[] = {
     {"stress_01", "near_leg_missed_share", 0.036},
     // stress_01's and stress_07's bridged_visible_share entries are gone: 0.036 and 0.041 with
     // smears found by matting (0.071 and 0.095 before).
-    // One far-leg ankle moving 94 px a frame at 30 fps, whole in shape (unelongated, colour
-    // mass 0.76 of a dot) but 4.5 px off: given 0 before only because the fixed asymmetry
-    // allowance failed every small dot, 0.77 now (h26). Error grows with speed beyond 25 px a
-    // frame (seed-99 scenes: 4 % beyond 2 px there, none below); not yet in the confidence.
-    {"stress_02", "confident_wrong_points", 3},  // 1 (h26)
+    // stress_02's and stress_09's confident_wrong_points entries are gone: their one confident
+    // point beyond 3 px each (a far-leg ankle moving 94 px a frame at 30 fps, 4.5 px behind its
+    // centre, 0.77; a foot at 100 fps, 3.0 px behind, 1.0) was the gated core of a smear that
+    // H.264 washed out toward its leading end, now under 0.5 (color_blob_detector.cc, "faint").
     // LOOSENED at the merge of h25 (event rule) with h26 (tracking): each alone kept 3 strides
     // (+7.2 % frequency); together the far (right) leg loses a touchdown and the one whole stride
     // left starts at a touchdown timed by the speed threshold alone (0.391 s against the
@@ -123,8 +122,6 @@ constexpr Shortfall kShortfalls[] = {
     // over the last 0.4 mm for two frames after the true landing (the leg fit, not the event
     // rule); timed by the shared shape now (+9.8 ms) instead of √h (+6.2 ms): 0.019 -> 0.026.
     {"stress_08", "duty_factor_error", 0.04},  // 0.0262 (shared shape; 0.019 before)
-    // 1 today (3 before; 4 counting a knee out of view)
-    {"stress_09", "confident_wrong_points", 3},
     {"stress_09", "near_leg_missed_share", 0.15},  // 0.0966 (h26; 0.256 before)
     {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
     // stress_09's knee_ankle_rms_deg entry (2.06) is gone: 0.94 with doubtful points vetted and

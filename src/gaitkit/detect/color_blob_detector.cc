@@ -28,6 +28,9 @@ constexpr double kAsymmetryWholeBase = 0.05, kAsymmetryWholePx = 1.4, kAsymmetry
 constexpr double kUnknownDiameterPx = 6;  // a dot of radius 3 px when the size is not known
 // A sliver: narrower than a cut dot gets credit for and lighter than this share of a dot.
 constexpr double kSliverMassRatio = 0.6;
+// A faint dot: its gated pixels cover less than this share of a dot of at least
+// kFaintMinDiameterPx, its colour mass is under kFaintMassRatio (see DetectColorBlobs).
+constexpr double kFaintAreaRatio = 0.55, kFaintMassRatio = 0.9, kFaintMinDiameterPx = 7;
 
 // Full credit at or beyond `whole`, none at `none`, linear between (either order).
 double Credit(double value, double none, double whole) {
@@ -251,6 +254,21 @@ std::vector<ColorBlob> DetectColorBlobs(const cv::Mat& hsv, const ColorRule& rul
     // 0.43) and none was a wholly visible dot; larger dots score under 0.5 here anyway.
     if (options.expected_area_px > 0 && blob.minor_ratio < kMinorRatioNone &&
         blob.colour_mass_px < kSliverMassRatio * options.expected_area_px)
+      blob.confidence = std::min(blob.confidence, kNotConfident);
+    // Nor does a dot of which the colour gate passed only the core: fewer gated pixels than
+    // kFaintAreaRatio of the dot's area and less colour mass than kFaintMassRatio of it. That
+    // is a dot smeared by the exposure and washed out by H.264 (CRF 28-30), whose faint ends
+    // fall below the gate unevenly, so that its centroid lies toward the end that passed. Over
+    // the 36 bird stress scenes (seed 12 committed, unseen seeds 7 and 3) such blobs were 85 %
+    // within 2 px (56 of 66), where all confident blobs were 99.8 %; capping them took the
+    // confident points beyond 3 px from 8 to 3 (seed-12 stress_02 frame 14: an 11.9 px ankle
+    // smeared over 15 px at 30 fps, 4.4 px behind along the motion; stress_09 frame 65: a
+    // 9.1 px foot, 2.6 px behind) for 0.06-0.26 points of the wholly visible markers given
+    // >= 0.5. Dots under 7 px are left out: H.264's halved chroma alone takes half their gated
+    // area, and no part of them lies far from their centre (75 such blobs, all within 2 px).
+    if (diameter_px >= kFaintMinDiameterPx &&
+        area < kFaintAreaRatio * options.expected_area_px &&
+        blob.colour_mass_px < kFaintMassRatio * options.expected_area_px)
       blob.confidence = std::min(blob.confidence, kNotConfident);
     // A blob reaching the image's border may have any part of it beyond, whatever its shape
     // says: a smear along the motion keeps its width and its symmetry when the border cuts its
