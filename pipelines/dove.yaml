@@ -83,6 +83,7 @@ gait_events:                # contact = foot near the floor line and nearly stil
   stride_flag_fraction: 0.05          # kept but warned: more than 5 % from the median
   stride_fall_hip_fraction: 0.6       # across a fall: the hip below 0.6 x its median height
   stride_stop_speed_fraction: 0.25    # across a stop: the hip's pace below 0.25 x the walk's
+  stride_hidden_stance_fraction: 0.5  # warned: the foot unseen in its swing for 0.5 x its stance (a footfall may hide there)
 smoothing:                  # joint rates and accelerations for the energy model
   method: savitzky_golay
   cutoff_hz: 12             # a dove's joint angles carry little above ~10 Hz at 2-3 Hz strides

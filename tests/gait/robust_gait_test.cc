@@ -340,6 +340,85 @@ TEST(RobustGaitTest, UnobservedFootMakesNoEvents) {
   EXPECT_EQ(EventsCsv(a).find("right,"), std::string::npos);
 }
 
+// Issue 12 (unseen seed-21 stress_01): a far foot hidden behind an occluder through a whole
+// stance, drawn in the air by the fit's prior, read as one stride of twice the length (267 mm
+// in 0.81 s against the other leg's 134 mm in 0.41 s), and the trial's stride length came out
+// 50 % long (warned only as two strides that differ). In the hand-built walk (stance 0.286 s)
+// leg 1's foot is unseen from 1.13 to 1.48 s, its stance there drawn 20 mm up: the stride
+// across it (0.88 s), during which leg 0 touched down twice, is kept out with its reason, and
+// the means are those of the walk. With leg 0's touchdowns unseen too (no evidence of the
+// missed footfall) the stride is kept, and warned about as one that may hide a footfall.
+TEST(RobustGaitTest, StrideAcrossAHiddenStanceIsKeptOut) {
+  test::WalkSpec w;
+  w.duration_s = 2.6;
+  GaitInput in = test::BuildWalk(w);
+  LegTrack& far = in.legs[1];
+  far.observed.assign(in.time_s.size(), true);
+  std::size_t first = 0, last = 0;
+  for (std::size_t k = 0; k < in.time_s.size(); ++k) {
+    if (in.time_s[k] < 1.13 || in.time_s[k] > 1.48) continue;
+    if (first == 0) first = k;
+    last = k;
+  }
+  const Eigen::Vector2d from = far.foot_m[first - 1], to = far.foot_m[last + 1];
+  for (std::size_t k = first; k <= last; ++k) {
+    const double s = static_cast<double>(k - first + 1) / static_cast<double>(last - first + 2);
+    far.foot_m[k] = {from.x() + s * (to.x() - from.x()), 0.02};
+    far.observed[k] = false;
+  }
+  const GaitAnalysis a = AnalyseGait(in, GaitOptions{});
+  for (const Stride& s : a.strides) EXPECT_LT(s.duration_s, 0.5) << s.touchdown_s;
+  int hidden = 0;
+  for (const Stride& s : a.kept_out) {
+    if (s.status.find("touched down 2 times") == std::string::npos) continue;
+    ++hidden;
+    EXPECT_EQ(s.leg, 1);
+    EXPECT_NEAR(s.duration_s, 2 * w.period_s, 0.02);
+    EXPECT_NEAR(s.length_m, 2 * w.stride_m, 0.005);
+  }
+  EXPECT_EQ(hidden, 1);
+  EXPECT_THAT(a.warnings, Contains(HasSubstr("the feet alternate, so a touchdown of this foot "
+                                              "was missed")));
+  EXPECT_NEAR(a.summary.stride_length_m.mean, w.stride_m, 0.002);
+  EXPECT_NEAR(a.summary.stride_duration_s.mean, w.period_s, 0.005);
+  // The reason holds commas: events.csv quotes it (strides.csv is written the same way).
+  EXPECT_THAT(EventsCsv(a), HasSubstr(",\"refused: the other foot touched down 2 times"));
+
+  // With two strides in the trial (as in that scene) there is no robust centre to make the
+  // double one an outlier: only the alternation refuses it.
+  std::vector<Stride> two(2), kept_out;
+  two[0].leg = 0, two[0].length_m = 0.134, two[0].duration_s = 0.405, two[0].stance_s = 0.262;
+  two[0].swing_s = 0.143;
+  two[1].leg = 1, two[1].length_m = 0.267, two[1].duration_s = 0.812, two[1].stance_s = 0.263;
+  two[1].swing_s = 0.549, two[1].other_touchdowns_s = {0.410, 0.816};
+  std::vector<std::string> warnings;
+  CheckStrides({"left", "right"}, 0.04, 1.0 / 60, PlausibilityOptions{}, &two, &kept_out,
+               &warnings);
+  ASSERT_EQ(two.size(), 1u);
+  EXPECT_EQ(two[0].leg, 0);
+  ASSERT_EQ(kept_out.size(), 1u);
+  EXPECT_THAT(kept_out[0].status, HasSubstr("touched down 2 times in it (at 0.410 and 0.816 s)"));
+
+  // Leg 0 unseen at its touchdowns inside that stride: nothing says a footfall was missed.
+  GaitInput blind = in;
+  blind.legs[0].observed.assign(in.time_s.size(), true);
+  for (std::size_t k = 0; k < in.time_s.size(); ++k) {
+    for (double td : {0.0637 + 2 * w.period_s, 0.0637 + 3 * w.period_s})
+      if (std::abs(in.time_s[k] - td) < 0.05) blind.legs[0].observed[k] = false;
+  }
+  const GaitAnalysis b = AnalyseGait(blind, GaitOptions{});
+  const Stride* doubled = nullptr;
+  for (const std::vector<Stride>* list : {&b.strides, &b.kept_out}) {
+    for (const Stride& s : *list)
+      if (s.leg == 1 && s.duration_s > 0.8) doubled = &s;
+  }
+  ASSERT_NE(doubled, nullptr);
+  // Not refused by the alternation rule (no seen touchdown of leg 0 inside it); with 3 or
+  // more strides its length still makes it an outlier.
+  EXPECT_THAT(doubled->status, ::testing::Not(HasSubstr("touched down")));
+  EXPECT_THAT(b.warnings, Contains(HasSubstr("a footfall may be hidden there")));
+}
+
 // events.csv lists every event of every foot, partial strides included, in time order per
 // leg; steps.csv every step. The hand-built walk at 60 fps over 1.5 s: leg 0 touches down at
 // 0.0637 + 0.44 n and lifts off 0.286 s later; each row's time within 3 ms of that.

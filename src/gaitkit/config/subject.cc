@@ -306,7 +306,8 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
                   "speed_fraction_of_walk", "height_fraction_of_excursion",
                   "floor_still_speed_mm_s", "floor_still_fraction_of_walk", "floor_min_still_s",
                   "stride_outlier_mad", "stride_outlier_min_fraction", "stride_flag_fraction",
-                  "stride_fall_hip_fraction", "stride_stop_speed_fraction"});
+                  "stride_fall_hip_fraction", "stride_stop_speed_fraction",
+                  "stride_hidden_stance_fraction"});
     ContactOptions& c = s->contact;
     if (auto v = g->Optional("height_on_mm"))
       c.height_on_m = v->PositiveNumber("a height in mm, > 0") * kMmToM;
@@ -357,6 +358,8 @@ void ParseStageOptions(const YamlReader& root, Subject* s) {
       p.fall_height_fraction = v->NumberIn(0, 1, "a fraction of the median hip height");
     if (auto v = g->Optional("stride_stop_speed_fraction"))
       p.stop_speed_fraction = v->NumberIn(0, 1, "a fraction of the walking speed");
+    if (auto v = g->Optional("stride_hidden_stance_fraction"))
+      p.hidden_stance_fraction = v->NumberIn(0.05, 10, "a fraction of the stride's stance");
     if (c.height_off_m < c.height_on_m)
       (*g)["height_off_mm"].Fail("expected >= height_on_mm (hysteresis)");
     if (c.speed_off_m_s < c.speed_on_m_s)

@@ -58,7 +58,7 @@ std::string EventsCsv(const GaitAnalysis& a) {
       csv.Text(g.name).Text(touchdown ? "touchdown" : "liftoff").Fixed(t, 5);
       csv.Text(how);
       s ? csv.Int(s->index) : csv.Empty();
-      csv.Text(s ? s->status : "partial").EndRow();
+      csv.Quoted(s ? s->status : "partial").EndRow();  // a reason may hold commas
     }
   }
   return csv.Take();

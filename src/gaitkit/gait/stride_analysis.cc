@@ -62,6 +62,19 @@ class Clip {
     return 1 + (before > 1 ? before : 0) + (after > 1 ? after : 0);
   }
 
+  // The longest run of unseen frames strictly between times t0 and t1, in seconds (a run of
+  // k frames: k frame intervals, the time the foot may have done anything in).
+  double LongestUnseen(const std::vector<bool>& observed, double t0, double t1) const {
+    if (observed.empty()) return 0;
+    int run = 0, longest = 0;
+    for (int k = 0; k < n_; ++k) {
+      const bool inside = time_s_[k] > t0 && time_s_[k] < t1;
+      run = inside && !observed[k] ? run + 1 : 0;
+      longest = std::max(longest, run);
+    }
+    return longest * dt_;
+  }
+
  private:
   const std::vector<double>& time_s_;
   int n_;
@@ -323,6 +336,18 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
       s.stance_s = s.liftoff_s - s.touchdown_s;
       s.swing_s = s.next_touchdown_s - s.liftoff_s;
       s.duty_factor = s.stance_s / s.duration_s;
+      s.longest_unseen_swing_s = clip.LongestUnseen(seen, s.liftoff_s, s.next_touchdown_s);
+      // The other foot's touchdowns seen inside it (a biped's feet alternate: one, or none
+      // seen; two mean a touchdown of this foot was missed).
+      if (input.legs.size() == 2) {
+        const std::size_t m = 1 - l;
+        for (const Phase& p : phases[m]) {
+          if (p.stance && p.begins_with_event && p.t_begin > s.touchdown_s &&
+              p.t_begin < s.next_touchdown_s &&
+              clip.Observed(input.legs[m].observed, p.t_begin, margin))
+            s.other_touchdowns_s.push_back(p.t_begin);
+        }
+      }
       // The hip's displacement only from hips the markers placed at both touchdowns (stress
       // seed 7 scene 2: a hip bridged 30 mm behind the truth as the bird came into view made
       // one stride's velocity 8.7 % low, silently); else not measured.

@@ -94,6 +94,11 @@ struct Stride {
   // difference over two frames), which at a low frame rate is a large share of a stride.
   bool touchdown_by_threshold = false, liftoff_by_threshold = false;
   bool next_touchdown_by_threshold = false;
+  // The longest stretch of its swing in which the foot was not seen (the fit's prior drew it
+  // there): a stance hidden in it would make this stride two (CheckStrides).
+  double longest_unseen_swing_s = 0;
+  // The other foot's touchdowns seen between its touchdown and the next (a biped: one).
+  std::vector<double> other_touchdowns_s;
   std::string status = "ok";  // "ok", or why it is kept out of the means (stride_plausibility.h)
 };
 

@@ -20,6 +20,17 @@ std::string Describe(const std::vector<std::string>& legs, const Stride& s) {
   return b;
 }
 
+// "0.410 and 0.816 s"-style times, without the unit.
+std::string Seconds(const std::vector<double>& times_s) {
+  std::string out;
+  for (std::size_t i = 0; i < times_s.size(); ++i) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", times_s[i]);
+    out += (i == 0 ? "" : i + 1 == times_s.size() ? " and " : ", ") + std::string(b);
+  }
+  return out + " s";
+}
+
 std::string Percent(double fraction) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f %%", 100 * fraction);
@@ -31,6 +42,8 @@ std::string Percent(double fraction) {
 void PlausibilityOptions::Check() const {
   gaitkit::Check(outlier_mad > 0 && min_outlier_fraction >= 0 && flag_fraction > 0,
                  "stride plausibility: expected outlier_mad > 0, fractions >= 0");
+  gaitkit::Check(hidden_stance_fraction > 0,
+                 "stride plausibility: expected hidden_stance_fraction > 0");
 }
 
 void CheckStridesAgainstBody(const std::vector<std::string>& legs,
@@ -155,6 +168,11 @@ void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
             "phase " + std::to_string(min_phase_s).substr(0, 5) + " s";
     else if (!(s.length_m > 0))
       why = "length not positive (the foot did not move forward)";
+    else if (s.other_touchdowns_s.size() >= 2)
+      why = "the other foot touched down " + std::to_string(s.other_touchdowns_s.size()) +
+            " times in it (at " + Seconds(s.other_touchdowns_s) +
+            "): the feet alternate, so a touchdown of this foot was missed and the stride is two"
+            " or more";
     if (why.empty()) {
       possible.push_back(s);
       continue;
@@ -162,6 +180,17 @@ void CheckStrides(const std::vector<std::string>& legs, double min_phase_s,
     s.status = "refused: " + why;
     warnings->push_back(Describe(legs, s) + " kept out of the means: " + why);
     kept_out->push_back(s);
+  }
+  // A footfall that may be hidden: kept (a robot's blurred tags hide every swing), but said.
+  for (const Stride& s : possible) {
+    if (s.longest_unseen_swing_s >= options.hidden_stance_fraction * s.stance_s - 1e-9)
+      warnings->push_back(
+          Describe(legs, s) + ": the foot was unseen for " +
+          std::to_string(s.longest_unseen_swing_s).substr(0, 5) + " s of its swing, at least " +
+          std::to_string(options.hidden_stance_fraction).substr(0, 4) + " x its stance (" +
+          std::to_string(s.stance_s).substr(0, 5) +
+          " s): a footfall may be hidden there (the stride would be two); kept in the means, a "
+          "stride to check");
   }
   std::vector<double> length, duration;
   for (const Stride& s : possible) length.push_back(s.length_m), duration.push_back(s.duration_s);

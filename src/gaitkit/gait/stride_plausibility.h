@@ -7,6 +7,12 @@
 // Strides (all legs pooled, so a trial of a few strides still has a centre):
 //  - a stance shorter than the minimum phase, or a stride shorter than two minimum phases,
 //    is refused: DetectContacts merges such phases, so one left is a glitch;
+//  - a stride of a biped during which the other foot touched down twice (seen) is refused: the
+//    feet alternate, so a touchdown of this foot was missed (hidden, or not told from the
+//    swing) and the stride is two;
+//  - a stride whose foot was unseen through a stretch of its swing at least
+//    `hidden_stance_fraction` of its stance is kept but warned about: a footfall may be hidden
+//    there (a robot's tags blurred through every swing, seed-12 robot_03, are such strides);
 //  - a stride whose length or duration lies more than `outlier_mad` robust SDs
 //    (1.4826 × MAD) from the pooled median, and also more than `min_outlier_fraction` of the
 //    median away, is kept out ("outlier"). The fraction stops a very regular walk (MAD near
@@ -43,6 +49,10 @@ struct PlausibilityOptions {
   // hip's forward speed falls below this share of the trial's median stride velocity. Only
   // overground, where the hip keeps pace with the feet (on a belt it stands still).
   double stop_speed_fraction = 0.25;
+  // A stride whose swing holds a stretch with the foot unseen at least this share of its own
+  // stance may hold a whole footfall there (a far foot behind an occluder through a stance,
+  // the prior drawing it in the air: two strides read as one): warned about.
+  double hidden_stance_fraction = 0.5;
   void Check() const;
 };
 

@@ -74,7 +74,7 @@ std::string StridesCsv(const GaitAnalysis& a) {
     csv.FixedOrEmpty(s.stance_s, 5).FixedOrEmpty(s.swing_s, 5).FixedOrEmpty(s.duty_factor, 4);
     csv.FixedOrEmpty(s.double_support_fraction, 4).FixedOrEmpty(s.velocity_m_s * kMToMm, 2);
     csv.FixedOrEmpty(s.footprint_x_m * kMToMm, 3).FixedOrEmpty(s.next_footprint_x_m * kMToMm, 3);
-    csv.Text(s.status).EndRow();
+    csv.Quoted(s.status).EndRow();  // a reason may hold commas
   }
   return csv.Take();
 }
