@@ -185,6 +185,54 @@ TEST(ColorMarkerTrackerTest, BlobNearerAnotherColourIsKeptWhenThatMarkerIsElsewh
   }
 }
 
+// Learned gates of near colours can drift within a few hue units (seed-33 stress_05, CRF 29,
+// 4 px dots: a red hip learned at 176, a magenta foot at 168.5). With the foot hidden, the
+// hip's own dot at hue 171 (nearer the foot's 168.5 than its own 176) is still the hip's where
+// the hip's motion puts it: followed for frames, at its prediction. It was refused, and the
+// hip, lost, took the foot's ghost 100 px away for six frames.
+TEST(ColorMarkerTrackerTest, DotOnItsOwnTrackIsKeptWhenItsHueDriftsTowardAHiddenMarkers) {
+  MarkerSpec hip = Dot("hip", "left", 176, 6), foot = Dot("foot", "right", 168.5, 6);
+  ColorTrackerOptions options;
+  options.px_per_m = kPxPerM;
+  options.fps = 60;
+  ColorMarkerTracker tracker({hip, foot},
+                             std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
+                             options, {0.0, 165.0});
+  for (int f = 0; f < 8; ++f) {
+    const cv::Point2d at(100.0 + 2 * f, 60);
+    const std::vector<TrackedMarker> out =
+        f < 4 ? tracker.Track(Frame({{at, 176}, {{200.0 + 2 * f, 180}, 168}}))
+              : tracker.Track(Frame({{at, 171}}));  // the foot hidden, the hip's hue drifted
+    ASSERT_TRUE(out[0].visible) << "frame " << f;
+    EXPECT_NEAR((out[0].pixel - Eigen::Vector2d(at.x, at.y)).norm(), 0, 0.5) << "frame " << f;
+    if (f >= 4) {
+      EXPECT_FALSE(out[1].visible) << "frame " << f;
+    }
+  }
+}
+
+// A marker seen a few frames ago can have moved at most a maximal step per frame since: a dot
+// beyond that reach is not its, however near its colour. At 240 fps (33 px a frame at most)
+// the foot, last seen two frames ago 200 px away, cannot be the hip's dot of drifted hue
+// found again after the hip's own two-frame gap (no tight prediction then).
+TEST(ColorMarkerTrackerTest, MarkerSeenLatelyFarAwayDoesNotClaimADot) {
+  MarkerSpec hip = Dot("hip", "left", 176, 6), foot = Dot("foot", "right", 168.5, 6);
+  ColorTrackerOptions options;
+  options.px_per_m = kPxPerM;
+  options.fps = 240;
+  ColorMarkerTracker tracker({hip, foot},
+                             std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
+                             options, {0.0, 165.0});
+  const cv::Point2d hip_at(100, 60), foot_at(250, 200);
+  for (int f = 0; f < 4; ++f) tracker.Track(Frame({{hip_at, 176}, {foot_at, 168}}));
+  tracker.Track(Frame({{foot_at, 168}}));  // the hip hidden
+  tracker.Track(Frame({}));               // both hidden
+  const std::vector<TrackedMarker> out = tracker.Track(Frame({{hip_at, 171}}));
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_NEAR((out[0].pixel - Eigen::Vector2d(hip_at.x, hip_at.y)).norm(), 0, 0.5);
+  EXPECT_FALSE(out[1].visible);
+}
+
 // A marker whose dot is consistently smaller than the scale says (the far leg, or a dot seen
 // obliquely) is not taken for a cut one once its own clean blobs show its size: a 7.4 px dot
 // where the scale expects 10 px (0.55 of the area) starts with confidence 0 and, once ten of

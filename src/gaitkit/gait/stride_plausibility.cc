@@ -20,7 +20,7 @@ std::string Describe(const std::vector<std::string>& legs, const Stride& s) {
   return b;
 }
 
-// "0.410 and 0.816 s"-style times, without the unit.
+// Times listed for a message, the unit once: "0.410 and 0.816 s".
 std::string Seconds(const std::vector<double>& times_s) {
   std::string out;
   for (std::size_t i = 0; i < times_s.size(); ++i) {

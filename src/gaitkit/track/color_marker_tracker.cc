@@ -111,6 +111,9 @@ void ColorMarkerTracker::PelvisPartners() {
 namespace {
 // A marker lost with nothing to search near is looked for in the whole frame this often.
 constexpr int kLostSearchEveryFrames = 2;
+// A marker seen within this many frames is known to lie within a maximal step per frame of
+// where it was (PlacedElsewhere); the motion prediction is kept as long (Track).
+constexpr int kRecentFrames = 3;
 }  // namespace
 
 // Another candidate that passed every gate, lies a marker diameter or more from the best (so
@@ -208,6 +211,9 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     const ColorBlob* best = nullptr;
     bool ambiguous = false;
     std::vector<ColorBlob> blobs;
+    // Followed without a gap for a while, so its constant-velocity prediction is tight.
+    const bool on_own_track = prediction && st.missed == 0 && st.before_last &&
+                              st.found_streak >= kRecentFrames;
     for (int attempt = 0; attempt < 2 && !best; ++attempt) {
       cv::Rect roi;  // empty: the whole frame
       if (prediction && attempt == 0) {
@@ -243,8 +249,14 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
         }
         // Colours assigned jointly: a blob whose hue lies nearer another marker's colour is
         // that marker's (or a blend at its rim), not this one's (seed-99 scene 9: a hidden
-        // red ankle followed a magenta foot's blob 130 px off for eight frames).
-        if (NearerOtherColour(i, b, out)) continue;
+        // red ankle followed a magenta foot's blob 130 px off for eight frames). Unless the
+        // blob is where this marker's own motion puts it, followed for kRecentFrames frames
+        // or more: learned gates of near colours can drift within a few hue units of each
+        // other, and then the hue alone does not say whose a dot is (seed-33 stress_05: a red
+        // hip refused its own blob, 0.3 px from its prediction, as a hidden magenta foot's).
+        if (NearerOtherColour(i, b, out) &&
+            !(on_own_track && (b.centre_px - *prediction).norm() <= options_.gate_px))
+          continue;
         // One pelvis: the other leg's hip, placed this frame or else seen in the last one (on
         // top of the link checks above, never instead of them).
         if (const int j = pelvis_partner_[i]; j >= 0) {
@@ -509,6 +521,8 @@ void ColorMarkerTracker::ClaimableByMissing(const std::vector<double>& placed_hu
       if (k == i || (*out)[k].visible || OneNominalColour(i, k)) continue;
       const ColorRule& theirs = *markers_[k].color;
       if (HueDistance(placed_hue[i], theirs.hue) > theirs.hue_tol) continue;
+      // Seen lately too far away to be there (every marker is searched by now).
+      if (PlacedElsewhere(k, out->size(), m.pixel, *out)) continue;
       m.confidence = std::min(m.confidence, kNotConfident);
       State& st = states_[i];
       if (st.found_streak == 1) st.first_confidence = std::min(st.first_confidence, m.confidence);
@@ -533,13 +547,21 @@ bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob,
 }
 
 // Marker k is placed this frame (before marker i) further than a fringe's reach from `at`, or
-// was seen in the last frame (it comes after i) further than one maximal step and that reach.
+// was seen in the last kRecentFrames frames further than a maximal step per frame since and
+// that reach: it cannot have moved there. The frames since count this one for a marker after
+// i (not searched yet) or one not found in it. Unseen for longer, it may be anywhere. Seed-33
+// stress_05 (CRF 29, 4 px dots) learned a red hip at hue 176 and a magenta foot at 168.5: the
+// hip's own blob, 0.3 px from its prediction at hue 171.7, was refused as the foot's (hidden
+// two frames, last seen 127 px away, 67 px a frame at most), and the hip, lost, then took
+// the foot's ghost 100 px below for six frames with confidence 0.9-1.
 bool ColorMarkerTracker::PlacedElsewhere(std::size_t k, std::size_t i, const Eigen::Vector2d& at,
                                          const std::vector<TrackedMarker>& out) const {
   const double reach_px = FringeReachPx();
-  if (k < i) return out[k].visible && (out[k].pixel - at).norm() > reach_px;
+  if (k < i && out[k].visible) return (out[k].pixel - at).norm() > reach_px;
   const State& st = states_[k];
-  return st.last && st.missed == 0 && (*st.last - at).norm() > max_step_px_ + reach_px;
+  const int frames_since = st.missed + (k < i ? 0 : 1);
+  return st.last && frames_since <= kRecentFrames &&
+         (*st.last - at).norm() > max_step_px_ * frames_since + reach_px;
 }
 
 // Marker k is reported not visible this frame after all, and the state it moved to is undone

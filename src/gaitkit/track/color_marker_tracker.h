@@ -126,7 +126,9 @@ class ColorMarkerTracker {
   // marker is not placed elsewhere (`out`: this frame's placements so far).
   bool NearerOtherColour(std::size_t i, const ColorBlob& blob,
                          const std::vector<TrackedMarker>& out) const;
-  // Marker k's own blob lies away from `at` (placed this frame, or seen in the last one).
+  // Marker k's own blob lies away from `at`: placed this frame, or seen in the last
+  // kRecentFrames too far away to have moved there (`out`: this frame's placements so far,
+  // those of markers before i).
   bool PlacedElsewhere(std::size_t k, std::size_t i, const Eigen::Vector2d& at,
                        const std::vector<TrackedMarker>& out) const;
   // How far from a dot's centre its colour fringe can reach: a diameter, and one chroma
