@@ -33,6 +33,19 @@ ColorMarkerTracker Tracker(const std::vector<MarkerSpec>& markers) {
   return ColorMarkerTracker(markers, no_links, options);
 }
 
+// A red hip and a magenta foot whose gates (hue, tolerance) were learned near each other,
+// from the subject file's 0 and 165.
+ColorMarkerTracker HipAndFoot(double hip_hue, double hip_tol, double foot_hue, double foot_tol,
+                              double fps = 60) {
+  ColorTrackerOptions options;
+  options.px_per_m = kPxPerM;
+  options.fps = fps;
+  return ColorMarkerTracker({Dot("hip", "left", hip_hue, hip_tol),
+                             Dot("foot", "right", foot_hue, foot_tol)},
+                            std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
+                            options, {0.0, 165.0});
+}
+
 // A 320x240 grey frame with a 10 px dot of OpenCV hue `hue` (saturation and value 220) at
 // each of `centres`.
 cv::Mat Frame(const std::vector<std::pair<cv::Point2d, double>>& dots) {
@@ -105,18 +118,7 @@ TEST(ColorMarkerTrackerTest, BlobBetweenTwoColoursIsNotConfident) {
 // frame may be that marker's: not confident. With both markers in view, each accounts for
 // itself and both stay confident.
 TEST(ColorMarkerTrackerTest, BlobAnUnplacedMarkerCouldClaimIsNotConfident) {
-  const auto make = [] {
-    MarkerSpec hip = Dot("hip", "left", 175, 7), foot = Dot("foot", "right", 170, 6);
-    return ColorMarkerTracker({hip, foot},
-                              std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
-                              [] {
-                                ColorTrackerOptions o;
-                                o.px_per_m = kPxPerM;
-                                o.fps = 60;
-                                return o;
-                              }(),
-                              {0.0, 165.0});
-  };
+  const auto make = [] { return HipAndFoot(175, 7, 170, 6); };
   // Hue 169: clearly the foot's by distance (1 against 6, so not between the two colours),
   // but inside the hip's gate (175 ± 7), and the hip is placed nowhere.
   ColorMarkerTracker alone = make();
@@ -169,13 +171,7 @@ TEST(ColorMarkerTrackerTest, FringeBesideADotIsNotTakenForAnotherMarker) {
 // scene 8: a magenta foot on a brown floor at hue 174, its gate 170, the red hip's 175). With
 // the hip's dot 150 px away, the foot's dot of hue 174 is the foot's.
 TEST(ColorMarkerTrackerTest, BlobNearerAnotherColourIsKeptWhenThatMarkerIsElsewhere) {
-  MarkerSpec hip = Dot("hip", "left", 175, 7), foot = Dot("foot", "right", 170, 6);
-  ColorTrackerOptions options;
-  options.px_per_m = kPxPerM;
-  options.fps = 60;
-  ColorMarkerTracker tracker({hip, foot},
-                             std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
-                             options, {0.0, 165.0});
+  ColorMarkerTracker tracker = HipAndFoot(175, 7, 170, 6);
   for (int f = 0; f < 3; ++f) {
     const std::vector<TrackedMarker> out =
         tracker.Track(Frame({{{100.0 + 2 * f, 60}, 176}, {{200.0 + 2 * f, 180}, 174}}));
@@ -191,13 +187,7 @@ TEST(ColorMarkerTrackerTest, BlobNearerAnotherColourIsKeptWhenThatMarkerIsElsewh
 // the hip's motion puts it: followed for frames, at its prediction. It was refused, and the
 // hip, lost, took the foot's ghost 100 px away for six frames.
 TEST(ColorMarkerTrackerTest, DotOnItsOwnTrackIsKeptWhenItsHueDriftsTowardAHiddenMarkers) {
-  MarkerSpec hip = Dot("hip", "left", 176, 6), foot = Dot("foot", "right", 168.5, 6);
-  ColorTrackerOptions options;
-  options.px_per_m = kPxPerM;
-  options.fps = 60;
-  ColorMarkerTracker tracker({hip, foot},
-                             std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
-                             options, {0.0, 165.0});
+  ColorMarkerTracker tracker = HipAndFoot(176, 6, 168.5, 6);
   for (int f = 0; f < 8; ++f) {
     const cv::Point2d at(100.0 + 2 * f, 60);
     const std::vector<TrackedMarker> out =
@@ -216,13 +206,7 @@ TEST(ColorMarkerTrackerTest, DotOnItsOwnTrackIsKeptWhenItsHueDriftsTowardAHidden
 // the foot, last seen two frames ago 200 px away, cannot be the hip's dot of drifted hue
 // found again after the hip's own two-frame gap (no tight prediction then).
 TEST(ColorMarkerTrackerTest, MarkerSeenLatelyFarAwayDoesNotClaimADot) {
-  MarkerSpec hip = Dot("hip", "left", 176, 6), foot = Dot("foot", "right", 168.5, 6);
-  ColorTrackerOptions options;
-  options.px_per_m = kPxPerM;
-  options.fps = 240;
-  ColorMarkerTracker tracker({hip, foot},
-                             std::vector<std::vector<double>>(2, std::vector<double>(2, 0.0)),
-                             options, {0.0, 165.0});
+  ColorMarkerTracker tracker = HipAndFoot(176, 6, 168.5, 6, 240);
   const cv::Point2d hip_at(100, 60), foot_at(250, 200);
   for (int f = 0; f < 4; ++f) tracker.Track(Frame({{hip_at, 176}, {foot_at, 168}}));
   tracker.Track(Frame({{foot_at, 168}}));  // the hip hidden
