@@ -163,7 +163,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       const Eigen::Vector2d velocity = *st.last - *st.before_last;
       prediction = *st.last + velocity;
       gate += velocity.norm();
-    } else if (st.last && st.missed <= 2) {
+    } else if (st.last && st.missed < kRecentFrames) {
       prediction = *st.last;
       gate += max_step_px_ * (st.missed + 1);
     }
