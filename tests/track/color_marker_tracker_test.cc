@@ -371,5 +371,63 @@ TEST(ColorMarkerTrackerTest, SmearedDotIsFollowedAlongItsPath) {
   EXPECT_GE(out[0].previous_confidence, 0.9);
 }
 
+// A hip stands above the lower leg (HipsAboveFeet). One leg: a hip (orange, hidden), a knee
+// (hidden), an ankle and a foot standing on the floor at v = 210 px, a tarsometatarsus (20 mm,
+// 40 px) below the ankle; the image's up is the plane's (height = -v / scale). An orange speck
+// 5 px above the floor, alone in the hip's colour, is the hip's in every frame when heights
+// are unknown, and never when they are known; the hip's own dot 120 px above the floor then is.
+// Once the floor is known, the same dot below the other leg's ankle, raised in a swing, is not.
+TEST(ColorMarkerTrackerTest, HipIsNeverPlacedBelowTheLowerLeg) {
+  const auto joint = [](const std::string& name, const std::string& leg, int frame, double hue) {
+    MarkerSpec m = Dot(name, leg, hue, 6);
+    m.frame = frame;
+    return m;
+  };
+  const std::vector<MarkerSpec> markers = {
+      joint("hip", "right", 1, 15),      joint("knee", "right", 2, 90),
+      joint("ankle", "right", 3, 60),    joint("foot", "right", 4, 120),
+      joint("ankle_L", "left", 3, 140)};  // a lower joint of the other leg, no hip tracked
+  std::vector<std::vector<double>> links(5, std::vector<double>(5, 0.0));
+  const auto link = [&](int a, int b, double m) { links[a][b] = links[b][a] = m; };
+  link(0, 1, 0.025), link(1, 2, 0.030), link(2, 3, 0.020);
+  const auto make = [&](bool heights) {
+    ColorTrackerOptions options;
+    options.px_per_m = kPxPerM;
+    options.fps = 60;
+    if (heights) {
+      options.height_m = [](std::size_t, const Eigen::Vector2d& pixel) -> std::optional<double> {
+        return -pixel.y() / kPxPerM;
+      };
+    }
+    return ColorMarkerTracker(markers, links, options);
+  };
+  const auto frame = [](int f, const std::vector<std::pair<cv::Point2d, double>>& more) {
+    std::vector<std::pair<cv::Point2d, double>> dots = {{{150.0 + f, 170}, 60},
+                                                        {{150.0 + f, 210}, 120}};
+    dots.insert(dots.end(), more.begin(), more.end());
+    return Frame(dots);
+  };
+  const cv::Point2d speck(60, 205);
+  ColorMarkerTracker blind = make(false), seeing = make(true);
+  bool blind_confident = false;
+  for (int f = 0; f < 6; ++f) {
+    const std::vector<TrackedMarker> a = blind.Track(frame(f, {{speck, 15}}));
+    blind_confident = blind_confident || (a[0].visible && a[0].confidence >= 0.5);
+    const std::vector<TrackedMarker> b = seeing.Track(frame(f, {{speck, 15}}));
+    EXPECT_FALSE(b[0].visible) << "frame " << f << ": the hip on the speck";
+    EXPECT_TRUE(b[2].visible && b[3].visible) << "frame " << f;
+  }
+  EXPECT_TRUE(blind_confident) << "without heights the speck is the hip's: the test shows nothing";
+  std::vector<TrackedMarker> out;
+  for (int f = 6; f < 9; ++f) out = seeing.Track(frame(f, {{speck, 15}, {{165.0 + f, 90}, 15}}));
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_NEAR((out[0].pixel - Eigen::Vector2d(173, 90)).norm(), 0, 0.5);
+  EXPECT_GE(out[0].confidence, 0.9);
+  // The other leg's ankle swung up to v = 70, above the hip (v = 90): the hip is dropped.
+  out = seeing.Track(frame(9, {{{174, 90}, 15}, {{120, 70}, 140}}));
+  ASSERT_TRUE(out[4].visible);
+  EXPECT_FALSE(out[0].visible);
+}
+
 }  // namespace
 }  // namespace gaitkit

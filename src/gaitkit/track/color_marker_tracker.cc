@@ -75,6 +75,29 @@ ColorMarkerTracker::ColorMarkerTracker(std::vector<MarkerSpec> markers,
     blob_options_.min_area_px = std::max(4.0, 0.4 * area);
   }
   PelvisPartners();
+  LowerLegJoints();
+}
+
+// The joints two links or more below the hip in the legs' chain (the ankle and the foot of a
+// bird's), which stand below the hips in any walking posture (HipsAboveFeet). The legs share
+// one chain, so a leg whose hip marker is missing has its lower joints known as well.
+void ColorMarkerTracker::LowerLegJoints() {
+  const std::size_t n = markers_.size();
+  below_knee_.assign(n, false);
+  std::optional<int> hip_frame;
+  for (std::size_t h = 0; h < n; ++h) {
+    if (hip_[h]) hip_frame = std::min(hip_frame.value_or(markers_[h].frame), markers_[h].frame);
+  }
+  for (std::size_t k = 0; k < n && hip_frame; ++k)
+    below_knee_[k] = markers_[k].offset_m.isZero() && markers_[k].frame >= *hip_frame + 2;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!below_knee_[i] || !below_knee_[k] || link_px_[i][k] <= 0) continue;
+      const double link_m = link_px_[i][k] / options_.px_per_m;
+      if (shortest_lower_link_m_ == 0 || link_m < shortest_lower_link_m_)
+        shortest_lower_link_m_ = link_m;
+    }
+  }
 }
 
 // The hips: a joint-centre marker (no offset) linked to the next chain frame and to no earlier
@@ -97,6 +120,8 @@ void ColorMarkerTracker::PelvisPartners() {
     }
     if (proximal_link) femur_px[i] = 0;
   }
+  hip_.assign(n, false);
+  for (std::size_t i = 0; i < n; ++i) hip_[i] = femur_px[i] > 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j || femur_px[i] <= 0 || femur_px[j] <= 0 || markers_[i].leg == markers_[j].leg ||
@@ -264,6 +289,9 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
             consistent = consistent &&
                          (b.centre_px - k->centre).norm() <= pelvis_max_px_[i] + k->slack_px;
         }
+        // A hip stands above the floor (HipsAboveFeet): refused here, the blob is left free
+        // for the foot whose colour it may be.
+        consistent = consistent && !(hip_[i] && BelowTheHipsFloor(i, b.centre_px));
         if (!consistent) continue;
         const double score = prediction ? (b.centre_px - *prediction).norm() : -b.confidence;
         passed.emplace_back(score, &b);
@@ -346,9 +374,17 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       ++st.missed;
     }
   }
+  HipsAboveFeet(&out);
   ResolveSharedBlobs(&out, predicted);
   ResolveLinkConflicts(&out);
   ClaimableByMissing(placed_hue, &out);
+  if (options_.height_m) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (!out[i].visible || !below_knee_[i]) continue;
+      if (const std::optional<double> h = options_.height_m(i, out[i].pixel))
+        floor_m_ = floor_m_ ? std::min(*floor_m_, *h) : *h;
+    }
+  }
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (out[i].visible && clean_mass_now[i] >= 0) AddSizeSample(&states_[i], clean_mass_now[i]);
     if (out[i].visible && clean_bgr_now[i]) AddColourSample(&states_[i], *clean_bgr_now[i]);
@@ -548,7 +584,7 @@ bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob,
 
 // Marker k is placed this frame (before marker i) further than a fringe's reach from `at`, or
 // was seen in the last kRecentFrames frames further than a maximal step per frame since and
-// that reach: it cannot have moved there. The frames since count this one for a marker after
+// that reach, or is a hip and `at` by the floor: it cannot be there. The frames since count this one for a marker after
 // i (not searched yet) or one not found in it. Unseen for longer, it may be anywhere. Seed-33
 // stress_05 (CRF 29, 4 px dots) learned a red hip at hue 176 and a magenta foot at 168.5: the
 // hip's own blob, 0.3 px from its prediction at hue 171.7, was refused as the foot's (hidden
@@ -556,6 +592,9 @@ bool ColorMarkerTracker::NearerOtherColour(std::size_t i, const ColorBlob& blob,
 // the foot's ghost 100 px below for six frames with confidence 0.9-1.
 bool ColorMarkerTracker::PlacedElsewhere(std::size_t k, std::size_t i, const Eigen::Vector2d& at,
                                          const std::vector<TrackedMarker>& out) const {
+  // Nor is a hip ever this near the floor (HipsAboveFeet): seed-33 stress_09's magenta far
+  // foot, swinging into view, was refused for four frames as the red hip's, hidden all along.
+  if (hip_[k] && BelowTheHipsFloor(k, at)) return true;
   const double reach_px = FringeReachPx();
   if (k < i && out[k].visible) return (out[k].pixel - at).norm() > reach_px;
   const State& st = states_[k];
@@ -592,6 +631,41 @@ void ColorMarkerTracker::ResolveLinkConflicts(std::vector<TrackedMarker>* out) {
       const std::size_t k = si != sj ? (si < sj ? i : j) : (a.confidence < b.confidence ? i : j);
       Unplace(k, out);
     }
+  }
+}
+
+// A hip stands above the lower leg: above every ankle and foot placed this frame, and at least
+// a tarsometatarsus above the lowest any of them has been (the floor, in the walking plane,
+// whose Y is up). A hip candidate nearer the floor is refused while it is searched for
+// (BelowTheHipsFloor); a hip placed below an ankle or foot of its frame is on something else
+// and is reported not visible here.
+// Over the 60 bird stress scenes of seeds 12, 7, 3, 21 and 33 every hip placed below an ankle
+// or foot of that frame was the wrong one (13 frames, 120-420 px off; the ankles and feet
+// within 3 px), and so was every hip within half a tarsometatarsus of the floor (11 frames;
+// seed-33 stress_05: the far hip, hidden all trial, found on a feeder post's orange core at
+// the floor after the bird had left the view, 200-240 px off with confidence 0.95). Correct
+// hips stood 2.8 tarsometatarsi or more above the floor, and the real ostrich run's pelvis
+// (../shared/data/ostrich_rankin2016) 1.09-1.23 m over a 0.426 m tarsometatarsus (2.6-2.9):
+// one leaves room for a deep crouch.
+bool ColorMarkerTracker::BelowTheHipsFloor(std::size_t i, const Eigen::Vector2d& pixel) const {
+  if (!options_.height_m || !floor_m_) return false;
+  const std::optional<double> h = options_.height_m(i, pixel);
+  return h && *h < *floor_m_ + shortest_lower_link_m_;
+}
+
+void ColorMarkerTracker::HipsAboveFeet(std::vector<TrackedMarker>* out) {
+  if (!options_.height_m) return;
+  std::vector<std::optional<double>> height(out->size());
+  for (std::size_t k = 0; k < out->size(); ++k) {
+    if ((*out)[k].visible && (hip_[k] || below_knee_[k]))
+      height[k] = options_.height_m(k, (*out)[k].pixel);
+  }
+  for (std::size_t i = 0; i < out->size(); ++i) {
+    if (!hip_[i] || !height[i]) continue;
+    bool below = BelowTheHipsFloor(i, (*out)[i].pixel);  // a smear is not checked before
+    for (std::size_t k = 0; k < out->size() && !below; ++k)
+      below = below_knee_[k] && height[k] && *height[k] > *height[i];
+    if (below) Unplace(i, out);
   }
 }
 

@@ -15,12 +15,15 @@
 // maximal step. The two legs' hip markers sit on one pelvis: a hip candidate further than a
 // femur from the other hip (placed this frame, or seen last frame) is refused (stress_09: a
 // hidden far hip was otherwise picked up on a yellowish feeder post, 240 px from the near hip,
-// and followed for seven frames). Confidence (TrackedMarker::confidence) is ColorBlob::confidence: the
+// and followed for seven frames). Nor is a hip placed below an ankle or foot of its frame, or
+// within a tarsometatarsus of the floor (HipsAboveFeet; needs ColorTrackerOptions::height_m).
+// Confidence (TrackedMarker::confidence) is ColorBlob::confidence: the
 // probability that the reported centre is within 2 px of the marker's true centre.
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -49,6 +52,10 @@ struct ColorTrackerOptions {
   // Blobs below this are not reported. 0: every blob that passes the gates is reported with
   // its confidence, since a fast foot blurred behind a leg can look cut and still be close.
   double min_confidence = 0;
+  // The height (the walking plane's Y, up, in metres) of marker i's centre seen at a pixel, or
+  // none where its ray misses the plane. Unset: heights are not known and the hips are not
+  // checked against the feet (HipsAboveFeet).
+  std::function<std::optional<double>(std::size_t marker, const Eigen::Vector2d& pixel)> height_m;
   void Check() const;
 };
 
@@ -105,9 +112,16 @@ class ColorMarkerTracker {
   // the furthest the two may lie apart in the image; -1 when it has none.
   std::vector<int> pelvis_partner_;
   std::vector<double> pelvis_max_px_;
+  // Per marker: a hip (the first linked joint of its leg), or a joint two links or more below
+  // its leg's hip (an ankle, a foot); the shortest link between two such (the tarsometatarsus),
+  // metres; and the lowest height any of those has been placed at so far (the floor).
+  std::vector<bool> hip_, below_knee_;
+  double shortest_lower_link_m_ = 0;
+  std::optional<double> floor_m_;
   cv::Mat hsv_;
 
   void PelvisPartners();
+  void LowerLegJoints();
   // The area marker i's whole dot covers in this video: the scale's, or less when its clean
   // blobs have been consistently lighter (ExpectedAreaPx in the .cc).
   double ExpectedAreaPx(std::size_t i) const;
@@ -143,6 +157,9 @@ class ColorMarkerTracker {
   void Unplace(std::size_t k, std::vector<TrackedMarker>* out);
   void ClaimableByMissing(const std::vector<double>& placed_hue, std::vector<TrackedMarker>* out);
   void ResolveLinkConflicts(std::vector<TrackedMarker>* out);
+  // A hip at `pixel` would lie less than a tarsometatarsus above the floor (HipsAboveFeet).
+  bool BelowTheHipsFloor(std::size_t i, const Eigen::Vector2d& pixel) const;
+  void HipsAboveFeet(std::vector<TrackedMarker>* out);
   void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
   bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
                  const ColorBlob& best, double best_score) const;

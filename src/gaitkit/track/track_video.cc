@@ -197,6 +197,16 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     ColorTrackerOptions options;
     options.px_per_m = PlaneScale(plane);
     options.fps = report->fps;
+    std::vector<double> colour_offset_m;
+    for (int i : colour_index) colour_offset_m.push_back(model.lateral_offset_m[i]);
+    options.height_m = [&plane, colour_offset_m](std::size_t k, const Eigen::Vector2d& pixel)
+        -> std::optional<double> {
+      try {
+        return plane.PixelToPlane(pixel, colour_offset_m[k]).y();
+      } catch (const Error&) {
+        return std::nullopt;  // the ray misses the plane
+      }
+    };
     std::vector<double> nominal_hue;
     for (int i : colour_index) nominal_hue.push_back(markers[i].color->hue);
     colour_tracker.emplace(colour_markers, links, options, nominal_hue);
