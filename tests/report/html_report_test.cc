@@ -17,6 +17,7 @@
 #include "cli/run_gaitkit.h"
 #include "gaitkit/report/gnuplot_svg.h"
 #include "gaitkit/report/html_report.h"
+#include "gaitkit/report/leg_series.h"
 #include "gaitkit/report/overlay_stills.h"
 #include "gaitkit/report/trial_folder.h"
 #include "gaitkit/source_paths.h"
@@ -156,6 +157,34 @@ TEST_F(ReportTest, AForeignColumnAndStatusAreRead) {
   EXPECT_THAT(report.html, HasSubstr("<th>status</th>"));
   EXPECT_THAT(report.html, HasSubstr("<td>ok</td>"));
   EXPECT_TRUE(Find(report, "stick_figures")->Drawn());
+}
+
+TEST_F(ReportTest, AStrideKeptOutOfTheMeansIsNotTheOneDrawn) {
+  // A refused stride may be two read as one (seed-21 stress_01: the strip drew such a stride,
+  // 0.81 s long, as the right leg's): the strip and the stills take each leg's first kept one.
+  // dove_slow has one whole stride per leg; the left one refused leaves the right one drawn.
+  const fs::path dir = CopyTrial("kept_out");
+  ASSERT_THAT(Find(BuildTrialReport(dir), "stick_figures")->svg, HasSubstr("left, stride 0"));
+  std::istringstream in(ReadText(dir / "strides.csv"));
+  std::string out, line;
+  for (bool header = true; std::getline(in, line); header = false) {
+    if (!header && line.rfind("left,0,", 0) == 0) {
+      ASSERT_EQ(line.substr(line.size() - 3), ",ok") << line;
+      line = line.substr(0, line.size() - 2) + "\"refused: two strides read as one, for the test\"";
+    }
+    out += line + "\n";
+  }
+  std::ofstream(dir / "strides.csv") << out;
+  const TrialReport report = BuildTrialReport(dir);
+  const ReportFigure* sticks = Find(report, "stick_figures");
+  ASSERT_TRUE(sticks->Drawn()) << sticks->left_out;
+  EXPECT_THAT(sticks->svg, HasSubstr("right, stride 0"));
+  EXPECT_THAT(sticks->svg, Not(HasSubstr("left, stride 0")));
+  EXPECT_THAT(sticks->svg, HasSubstr("none kept: left"));
+  // The overlay stills take their moments from the same first kept stride.
+  const TrialFolder t = ReadTrialFolder(dir);
+  ASSERT_TRUE(t.strides.has_value());
+  EXPECT_EQ(KeptStrideRows(*t.strides).front().leg, "right");
 }
 
 TEST_F(ReportTest, WriteReportWritesItsFilesAndRemovesStaleFigures) {

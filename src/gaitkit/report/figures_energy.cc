@@ -78,7 +78,7 @@ GnuplotFigure WorkPerStride(const TrialFolder& t) {
   Check(work && work->is_array() && !work->empty(),
         "summary.json has no positive work per stride (no whole stride)");
   std::vector<StrideRow> strides;
-  if (t.strides) strides = ReadStrideRows(*t.strides);
+  if (t.strides) strides = KeptStrideRows(*t.strides);  // the energy's strides (gait.strides)
   GnuplotFigure f;
   f.width_mm = kSingleColumnMm;
   f.height_mm = 65;

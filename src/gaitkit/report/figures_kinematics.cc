@@ -200,8 +200,8 @@ double At(const std::vector<double>& time_s, const std::vector<double>& v, doubl
 GnuplotFigure SticksFigure(const TrialFolder& t, std::vector<LegSeries>* cache) {
   const std::vector<LegSeries>& legs = NeedJoints(t, cache);
   Check(t.strides.has_value(), t.Reason("strides.csv"));
-  const std::vector<StrideRow> strides = ReadStrideRows(*t.strides);
-  Check(!strides.empty(), "strides.csv has no whole stride to draw");
+  const std::vector<StrideRow> strides = KeptStrideRows(*t.strides);
+  Check(!strides.empty(), "strides.csv has no whole stride kept in the means to draw");
   const LegGeometry g = SubjectGeometry(t);
   GnuplotFigure f;
   std::ostringstream s;
@@ -256,9 +256,10 @@ GnuplotFigure SticksFigure(const TrialFolder& t, std::vector<LegSeries>* cache) 
   Check(drawn > 0, "no leg has a whole stride to draw");
   // Equal axes: 12.2 spacings wide, 1.5 spacings per leg tall, plus the title and tics.
   f.height_mm = 20 + kDoubleColumnMm * 1.5 * drawn / 12.2;
-  s << "set title 'each leg at 0, 10, … 100 % of its first whole stride (hip at the top; stance "
-       "green, swing orange); the walk is to the right"
-    << (without_stride.empty() ? "" : "; no whole stride: " + without_stride) << "'\n"
+  // Kept short: gnuplot does not wrap a title, and one wider than the strip is cut off.
+  s << "set title 'each leg over its first stride kept in the means (stance green, swing "
+       "orange; walking to the right)"
+    << (without_stride.empty() ? "" : "; none kept: " + without_stride) << "'\n"
        "set size ratio -1\nunset ytics\nset xtics (";
   for (int k = 0; k <= 10; ++k) s << (k ? ", " : "") << "'" << 10 * k << " %%' " << k * spacing;  // tic labels are formats
   s << ")\nset key off\nset border 0\nset xrange [" << -1.6 * spacing << ":" << 10.6 * spacing
@@ -378,7 +379,7 @@ std::vector<ReportFigure> KinematicsFigures(const TrialFolder& t) {
                            [&] { return FootfallFigure(t, &cache); }));
   out.push_back(PlanFigure("stick_figures", kSection, "Stick figures over one stride",
                            "Each leg's fitted chain (hip, knee, ankle, foot) at 10 % steps of "
-                           "its first whole stride, hip fixed, drawn side by side.",
+                           "its first stride kept in the means, hip fixed, drawn side by side.",
                            [&] { return SticksFigure(t, &cache); }));
   out.push_back(PlanFigure("workspace", kSection, "Workspace: the foot relative to the hip",
                            "Every frame's foot position relative to the hip in the sagittal "

@@ -38,9 +38,18 @@ std::vector<StrideRow> ReadStrideRows(const CsvTable& s) {
   for (std::size_t r = 0; r < s.Rows(); ++r) {
     rows.push_back({s.Text(r, "leg"), static_cast<int>(s.Number(r, "stride")),
                     s.Number(r, "touchdown_s"), s.Number(r, "liftoff_s"),
-                    s.Number(r, "next_touchdown_s")});
+                    s.Number(r, "next_touchdown_s"),
+                    s.Has("status") ? s.Text(r, "status") : std::string("ok")});
   }
   return rows;
+}
+
+std::vector<StrideRow> KeptStrideRows(const CsvTable& s) {
+  std::vector<StrideRow> kept;
+  for (StrideRow& r : ReadStrideRows(s)) {
+    if (r.Kept()) kept.push_back(std::move(r));
+  }
+  return kept;
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> Runs(const std::vector<bool>& flag) {

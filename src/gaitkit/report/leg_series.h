@@ -21,11 +21,18 @@ struct StrideRow {
   std::string leg;
   int stride = 0;
   double touchdown_s = 0, liftoff_s = 0, next_touchdown_s = 0;
+  // "ok", or why the stride is kept out of the means (refused or an outlier); "ok" in a file
+  // written before strides.csv had the column.
+  std::string status = "ok";
+  bool Kept() const { return status == "ok"; }
 };
 
 // Throws Error (file, line, column) for a cell that is not a number.
 std::vector<LegSeries> ReadLegSeries(const CsvTable& joints);
 std::vector<StrideRow> ReadStrideRows(const CsvTable& strides);
+// The strides the means are over (Kept), in the file's order: what a figure shows as "the
+// stride" (a refused one may be two strides read as one).
+std::vector<StrideRow> KeptStrideRows(const CsvTable& strides);
 
 // Runs of consecutive frames where `flag` holds, as [first, last] frame indices.
 std::vector<std::pair<std::size_t, std::size_t>> Runs(const std::vector<bool>& flag);

@@ -40,8 +40,8 @@ std::vector<OverlayStill> OverlayStills(const TrialFolder& t) {
   Check(!t.overlay.empty(), t.Reason("overlay.mp4"));
   Check(t.strides.has_value(), t.Reason("strides.csv"));
   Check(t.joints.has_value(), t.Reason("joints.csv"));
-  const std::vector<StrideRow> strides = ReadStrideRows(*t.strides);
-  Check(!strides.empty(), "strides.csv has no whole stride to take the moments from");
+  const std::vector<StrideRow> strides = KeptStrideRows(*t.strides);
+  Check(!strides.empty(), "strides.csv has no whole stride kept in the means to take the moments from");
   const StrideRow& s = strides.front();
   std::vector<OverlayStill> stills = {
       {"touchdown", s.leg, s.touchdown_s, 0, ""},
