@@ -134,8 +134,12 @@ void ColorMarkerTracker::PelvisPartners() {
 }
 
 namespace {
-// A marker lost with nothing to search near is looked for in the whole frame this often.
-constexpr int kLostSearchEveryFrames = 2;
+// A marker lost for kLongLostFrames or more with nothing to search near is looked for in the
+// whole frame every kLostSearchEveryFrames frames; lost for less, every frame. Over the 60
+// bird stress scenes (seeds 12, 7, 3, 21, 33) the skipped frames of markers lost for under 15
+// held 94 of the 110 wholly visible markers skipped so; on the bench clip `track` took the
+// same time (3.36-3.70 s against 3.37-3.78 s).
+constexpr int kLostSearchEveryFrames = 2, kLongLostFrames = 15;
 // A marker seen within this many frames is known to lie within a maximal step per frame of
 // where it was (PlacedElsewhere); the motion prediction is kept as long (Track).
 constexpr int kRecentFrames = 3;
@@ -197,8 +201,8 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
     // one maximal step of the prediction. The wider search is the disc a neighbour already
     // placed this frame allows (a knee lies within a femur of the hip), else the whole frame;
     // a marker long lost with no placed neighbour (the dove's far hip, behind the body) gets
-    // the whole frame only every kLostSearchEveryFrames frames, since that search costs
-    // several times a decoded frame.
+    // the whole frame only every kLostSearchEveryFrames frames (kLongLostFrames), since that
+    // search costs several times a decoded frame.
     // A neighbour placed this frame, or else one seen in the previous frame (then the disc
     // also allows for one maximal step).
     std::optional<cv::Rect> neighbour_roi;
@@ -254,7 +258,7 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       } else if (neighbour_roi) {
         roi = *neighbour_roi;
       } else if (st.last.has_value() || st.missed > 0) {
-        if ((st.missed + 1) % kLostSearchEveryFrames != 0) break;
+        if (st.missed >= kLongLostFrames && (st.missed + 1) % kLostSearchEveryFrames != 0) break;
       }
       convert(roi);
       ColorBlobOptions blob_options = blob_options_;
