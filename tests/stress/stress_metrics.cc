@@ -135,18 +135,18 @@ constexpr Shortfall kShortfalls[] = {
     // cause: AprilTags smeared by a 4-8 ms shutter through the swing are not decoded; found
     // by their look as well (tag_marker_tracker.h), the near leg's tags are missed in 1-15 %
     // of their wholly visible frames (5-16 % decoded alone) and the fit bridges 1-25 % of a
-    // leg's frames (4-30 %). robot_03 (30 fps, 7.9 ms) has one stride whose touchdowns came
-    // 3.2 frames late, after the foot was unseen for 8 frames: its warning counts those
-    // frames (up to 106 %, duty up to 1). robot_03 and robot_05 (leaving the view behind an
-    // occluder) each have one whole stride seen, at the margin: a build's rounding may lose
-    // it, so no_strides is guarded at 1 there. Bounds: 1.5 x the values with the looks.
+    // leg's frames (4-30 %). robot_03 (30 fps, 7.9 ms) had one stride whose touchdowns came
+    // 3.2 frames late, after the foot was unseen for 8 frames; with a lost tag's whole-frame
+    // search at most 0.1 s apart (track_video.cc) it has two, frequency -0.56 % (its entry is
+    // gone), duty still 0.059 low. robot_03 and robot_05 (leaving the view behind an occluder)
+    // have few whole strides seen, at the margin: a build's rounding may lose them, so
+    // no_strides is guarded at 1 there. Bounds: 1.5 x the values with the looks.
     {"robot_01", "near_leg_missed_share", 0.093},  // 0.0615 (0.119 decoded alone)
     {"robot_01", "bridged_visible_share", 0.35},   // 0.230 (0.295)
-    {"robot_03", "near_leg_missed_share", 0.24},   // 0.153 (0.159)
-    {"robot_03", "stride_frequency_error", 0.035},  // 0.0229
-    {"robot_03", "duty_factor_error", 0.28},       // 0.184
-    {"robot_03", "bridged_visible_share", 0.38},   // 0.25 (0.25)
-    {"robot_03", "no_strides", 1},                 // 1 stride
+    {"robot_03", "near_leg_missed_share", 0.24},   // 0.143 (0.153 at 0.2 s full searches)
+    {"robot_03", "duty_factor_error", 0.28},       // 0.059 (0.184)
+    {"robot_03", "bridged_visible_share", 0.38},   // 0.227 (0.25)
+    {"robot_03", "no_strides", 1},                 // 2 strides (1)
     {"robot_04", "near_leg_missed_share", 0.033},  // 0.0214 (0.0749)
     {"robot_05", "near_leg_missed_share", 0.11},   // 0.0688 (0.109)
     {"robot_05", "bridged_visible_share", 0.084},  // 0.0556 (0.181)
