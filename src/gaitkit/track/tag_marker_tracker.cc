@@ -19,9 +19,10 @@ void TagTrackerOptions::Check() const {
   gaitkit::Check(fps > 0 && gate_px > 0 && speed_gate >= 0 && max_accel_m_s2 > 0 &&
                      max_speed_m_s > 0 && link_tolerance > 0 && link_slack_px >= 0,
                  "tag tracker: fps, gates, speed, acceleration and link tolerance must be > 0");
-  gaitkit::Check(coast_frames >= 0 && full_frame_interval >= 1 && lost_search_interval >= 1,
+  gaitkit::Check(coast_frames >= 0 && full_frame_interval >= 1 && lost_search_interval >= 1 &&
+                     full_frame_wait_s > 0,
                  "tag tracker: coast_frames must be >= 0, full_frame_interval and "
-                 "lost_search_interval >= 1");
+                 "lost_search_interval >= 1, full_frame_wait_s > 0");
   gaitkit::Check(min_decision_margin >= 0 && full_margin > 0,
                  "tag tracker: the decision margins must be >= 0 (and full_margin > 0)");
   blurred.Check();
@@ -46,6 +47,8 @@ TagMarkerTracker::TagMarkerTracker(std::vector<MarkerSpec> markers, const DhChai
                                    const TagTrackerOptions& options)
     : markers_(std::move(markers)), options_(options), states_(markers_.size()) {
   options_.Check();
+  const int wait_frames = static_cast<int>(std::lround(options_.full_frame_wait_s * options_.fps));
+  full_frame_every_ = std::clamp(wait_frames, 1, options_.full_frame_interval);
   if (options_.detector.quad_decimate == AprilTagOptions::kAutoDecimate) {
     double smallest_m = std::numeric_limits<double>::infinity();
     for (const MarkerSpec& m : markers_) smallest_m = std::min(smallest_m, m.size_m);
@@ -220,7 +223,7 @@ TagMarkerTracker::SearchPlan TagMarkerTracker::PlanSearch(const cv::Size& frame_
   }
   bool wants_full = false;
   for (int i = 0; i < n; ++i) wants_full |= !searched[i];
-  plan.full = wants_full && frame_ - last_full_frame_ >= options_.full_frame_interval;
+  plan.full = wants_full && frame_ - last_full_frame_ >= full_frame_every_;
   return plan;
 }
 

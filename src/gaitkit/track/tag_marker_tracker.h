@@ -7,7 +7,7 @@
 // been lost, or near a rigidly linked tag that is being followed (within the link's reach),
 // whichever is smaller; one lost for longer only near the linked tag, once every
 // lost_search_interval frames, or, when no linked tag is followed, in the whole frame at most once
-// every full_frame_interval frames. A detection is refused when its decode is weak, when it breaks
+// every full_frame_interval frames and full_frame_wait_s. A detection is refused when its decode is weak, when it breaks
 // the prediction gate, when its size is far from the tag's, or when its distance to a tag on the
 // same rigid link is outside what the link allows at any joint angle (the tag in most such
 // conflicts is dropped). A tag that is not found is reported as not visible: no position is
@@ -49,7 +49,11 @@ struct TagTrackerOptions {
                                  // foot peaks near 40 m/s²)
   double max_speed_m_s = 4.0;    // the fastest a marker moves (a swinging foot peaks near 3 m/s)
   int coast_frames = 6;          // lost longer than this: searched in the whole frame
-  int full_frame_interval = 6;   // at most one whole-frame search per this many frames
+  int full_frame_interval = 6;   // at most one whole-frame search per this many frames,
+  double full_frame_wait_s = 0.1;  // and at least one per this long while one is wanted (6
+                                   // frames at 60 fps; at 30 fps 6 frames were 0.2 s, and
+                                   // robot_03's far foot tag, lost in a swing with its tibia
+                                   // tag, came back 3 frames after its touchdown)
   int lost_search_interval = 6;  // a tag lost longer than coast_frames is looked for near
                                  // its linked tags once per this many frames
   double link_tolerance = 0.25;  // allowed error of the implied joint, share of the link
@@ -175,6 +179,7 @@ class TagMarkerTracker {
   std::vector<State> states_;
   int frame_ = 0;
   int last_full_frame_ = -1000000;
+  int full_frame_every_ = 1;  // frames between whole-frame searches (full_frame_interval, _wait_s)
   cv::Mat grey_;
   cv::Mat whole_grey_;  // the frame in grey, for FindByLook
   TagTrackerStats stats_;

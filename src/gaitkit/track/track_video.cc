@@ -217,11 +217,6 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
     options.detector = model.apriltag;
     options.px_per_m = PlaneScale(plane);
     options.fps = report->fps;
-    // A tag lost with no followed neighbour waits for the next whole-frame search: at most
-    // 0.1 s (the default 6 frames is that at 60 fps; at 30 fps it was 0.2 s, and robot_03's
-    // far foot tag, lost in a swing, came back 3 frames after its touchdown).
-    options.full_frame_interval =
-        std::clamp(static_cast<int>(std::lround(0.1 * report->fps)), 1, options.full_frame_interval);
     try {
       tag_tracker = std::make_unique<TagMarkerTracker>(tag_markers, model.chain, options);
       report->apriltag_quad_decimate = tag_tracker->quad_decimate();
