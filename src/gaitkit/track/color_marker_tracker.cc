@@ -378,16 +378,20 @@ std::vector<TrackedMarker> ColorMarkerTracker::Track(const cv::Mat& bgr) {
       ++st.missed;
     }
   }
-  HipsAboveFeet(&out);
+  // The heights of the hips, ankles and feet placed (none without height_m): the checks
+  // below only unplace markers, so they hold for the floor's update after them.
+  std::vector<std::optional<double>> height(out.size());
+  for (std::size_t k = 0; k < out.size() && options_.height_m; ++k) {
+    if (out[k].visible && (hip_[k] || below_knee_[k]))
+      height[k] = options_.height_m(k, out[k].pixel);
+  }
+  HipsAboveFeet(height, &out);
   ResolveSharedBlobs(&out, predicted);
   ResolveLinkConflicts(&out);
   ClaimableByMissing(placed_hue, &out);
-  if (options_.height_m) {
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      if (!out[i].visible || !below_knee_[i]) continue;
-      if (const std::optional<double> h = options_.height_m(i, out[i].pixel))
-        floor_m_ = floor_m_ ? std::min(*floor_m_, *h) : *h;
-    }
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (out[k].visible && below_knee_[k] && height[k])
+      floor_m_ = floor_m_ ? std::min(*floor_m_, *height[k]) : *height[k];
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (out[i].visible && clean_mass_now[i] >= 0) AddSizeSample(&states_[i], clean_mass_now[i]);
@@ -651,22 +655,21 @@ void ColorMarkerTracker::ResolveLinkConflicts(std::vector<TrackedMarker>* out) {
 // hips stood 2.8 tarsometatarsi or more above the floor, and the real ostrich run's pelvis
 // (../shared/data/ostrich_rankin2016) 1.09-1.23 m over a 0.426 m tarsometatarsus (2.6-2.9):
 // one leaves room for a deep crouch.
+bool ColorMarkerTracker::BelowTheHipsFloor(double height_m) const {
+  return floor_m_ && height_m < *floor_m_ + shortest_lower_link_m_;
+}
+
 bool ColorMarkerTracker::BelowTheHipsFloor(std::size_t i, const Eigen::Vector2d& pixel) const {
   if (!options_.height_m || !floor_m_) return false;
   const std::optional<double> h = options_.height_m(i, pixel);
-  return h && *h < *floor_m_ + shortest_lower_link_m_;
+  return h && BelowTheHipsFloor(*h);
 }
 
-void ColorMarkerTracker::HipsAboveFeet(std::vector<TrackedMarker>* out) {
-  if (!options_.height_m) return;
-  std::vector<std::optional<double>> height(out->size());
-  for (std::size_t k = 0; k < out->size(); ++k) {
-    if ((*out)[k].visible && (hip_[k] || below_knee_[k]))
-      height[k] = options_.height_m(k, (*out)[k].pixel);
-  }
+void ColorMarkerTracker::HipsAboveFeet(const std::vector<std::optional<double>>& height,
+                                       std::vector<TrackedMarker>* out) {
   for (std::size_t i = 0; i < out->size(); ++i) {
     if (!hip_[i] || !height[i]) continue;
-    bool below = BelowTheHipsFloor(i, (*out)[i].pixel);  // a smear is not checked before
+    bool below = BelowTheHipsFloor(*height[i]);  // a smear is not checked while searched for
     for (std::size_t k = 0; k < out->size() && !below; ++k)
       below = below_knee_[k] && height[k] && *height[k] > *height[i];
     if (below) Unplace(i, out);

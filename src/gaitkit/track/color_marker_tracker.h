@@ -157,9 +157,13 @@ class ColorMarkerTracker {
   void Unplace(std::size_t k, std::vector<TrackedMarker>* out);
   void ClaimableByMissing(const std::vector<double>& placed_hue, std::vector<TrackedMarker>* out);
   void ResolveLinkConflicts(std::vector<TrackedMarker>* out);
-  // A hip at `pixel` would lie less than a tarsometatarsus above the floor (HipsAboveFeet).
+  // A hip at this height, or marker i's at `pixel`, would lie less than a tarsometatarsus
+  // above the floor (HipsAboveFeet).
+  bool BelowTheHipsFloor(double height_m) const;
   bool BelowTheHipsFloor(std::size_t i, const Eigen::Vector2d& pixel) const;
-  void HipsAboveFeet(std::vector<TrackedMarker>* out);
+  // `height`: per marker, the height of a placed hip, ankle or foot (none otherwise).
+  void HipsAboveFeet(const std::vector<std::optional<double>>& height,
+                     std::vector<TrackedMarker>* out);
   void ResolveSharedBlobs(std::vector<TrackedMarker>* out, const std::vector<bool>& predicted);
   bool Ambiguous(const std::vector<std::pair<double, const ColorBlob*>>& passed,
                  const ColorBlob& best, double best_score) const;
