@@ -371,62 +371,104 @@ TEST(ColorMarkerTrackerTest, SmearedDotIsFollowedAlongItsPath) {
   EXPECT_GE(out[0].previous_confidence, 0.9);
 }
 
-// A hip stands above the lower leg (HipsAboveFeet). One leg: a hip (orange, hidden), a knee
-// (hidden), an ankle and a foot standing on the floor at v = 210 px, a tarsometatarsus (20 mm,
-// 40 px) below the ankle; the image's up is the plane's (height = -v / scale). An orange speck
-// 5 px above the floor, alone in the hip's colour, is the hip's in every frame when heights
-// are unknown, and never when they are known; the hip's own dot 120 px above the floor then is.
-// Once the floor is known, the same dot below the other leg's ankle, raised in a swing, is not.
-TEST(ColorMarkerTrackerTest, HipIsNeverPlacedBelowTheLowerLeg) {
+// One leg's chain for the hip rules (HipsAboveFeet): a hip (orange, hue 15), a knee (hue 90),
+// an ankle and a foot (hue `foot_hue`) linked 25, 30 and 20 mm (50, 60, 40 px), and a lower
+// joint of the other leg (hue 140) whose hip is not tracked. With `heights`, the image's up is
+// the plane's (height = -v / scale).
+ColorMarkerTracker HipChain(bool heights, double foot_hue = 120) {
   const auto joint = [](const std::string& name, const std::string& leg, int frame, double hue) {
     MarkerSpec m = Dot(name, leg, hue, 6);
     m.frame = frame;
     return m;
   };
   const std::vector<MarkerSpec> markers = {
-      joint("hip", "right", 1, 15),      joint("knee", "right", 2, 90),
-      joint("ankle", "right", 3, 60),    joint("foot", "right", 4, 120),
-      joint("ankle_L", "left", 3, 140)};  // a lower joint of the other leg, no hip tracked
+      joint("hip", "right", 1, 15),          joint("knee", "right", 2, 90),
+      joint("ankle", "right", 3, 60),        joint("foot", "right", 4, foot_hue),
+      joint("ankle_L", "left", 3, 140)};
   std::vector<std::vector<double>> links(5, std::vector<double>(5, 0.0));
   const auto link = [&](int a, int b, double m) { links[a][b] = links[b][a] = m; };
   link(0, 1, 0.025), link(1, 2, 0.030), link(2, 3, 0.020);
-  const auto make = [&](bool heights) {
-    ColorTrackerOptions options;
-    options.px_per_m = kPxPerM;
-    options.fps = 60;
-    if (heights) {
-      options.height_m = [](std::size_t, const Eigen::Vector2d& pixel) -> std::optional<double> {
-        return -pixel.y() / kPxPerM;
-      };
-    }
-    return ColorMarkerTracker(markers, links, options);
-  };
-  const auto frame = [](int f, const std::vector<std::pair<cv::Point2d, double>>& more) {
-    std::vector<std::pair<cv::Point2d, double>> dots = {{{150.0 + f, 170}, 60},
-                                                        {{150.0 + f, 210}, 120}};
-    dots.insert(dots.end(), more.begin(), more.end());
-    return Frame(dots);
-  };
+  ColorTrackerOptions options;
+  options.px_per_m = kPxPerM;
+  options.fps = 60;
+  if (heights) {
+    options.height_m = [](std::size_t, const Eigen::Vector2d& pixel) -> std::optional<double> {
+      return -pixel.y() / kPxPerM;
+    };
+  }
+  return ColorMarkerTracker(markers, links, options);
+}
+
+// The hidden hip's knee hidden too; the ankle at v = 170 over the foot standing at v = 210,
+// moving 1 px a frame, and `more` dots.
+cv::Mat StandingLeg(int f, const std::vector<std::pair<cv::Point2d, double>>& more,
+                    double foot_hue = 120) {
+  std::vector<std::pair<cv::Point2d, double>> dots = {{{150.0 + f, 170}, 60},
+                                                      {{150.0 + f, 210}, foot_hue}};
+  dots.insert(dots.end(), more.begin(), more.end());
+  return Frame(dots);
+}
+
+// An orange speck 5 px above the floor, alone in the hip's colour, is the hip's in every frame
+// when heights are unknown, and never when they are known (from frame 0, when no floor is known
+// yet, because the ankle stands above it); the hip's own dot 120 px above the floor then is.
+// The same dot below the other leg's ankle, raised in a swing, is not.
+TEST(ColorMarkerTrackerTest, HipIsNeverPlacedBelowTheLowerLeg) {
   const cv::Point2d speck(60, 205);
-  ColorMarkerTracker blind = make(false), seeing = make(true);
+  ColorMarkerTracker blind = HipChain(false), seeing = HipChain(true);
   bool blind_confident = false;
   for (int f = 0; f < 6; ++f) {
-    const std::vector<TrackedMarker> a = blind.Track(frame(f, {{speck, 15}}));
+    const std::vector<TrackedMarker> a = blind.Track(StandingLeg(f, {{speck, 15}}));
     blind_confident = blind_confident || (a[0].visible && a[0].confidence >= 0.5);
-    const std::vector<TrackedMarker> b = seeing.Track(frame(f, {{speck, 15}}));
+    const std::vector<TrackedMarker> b = seeing.Track(StandingLeg(f, {{speck, 15}}));
     EXPECT_FALSE(b[0].visible) << "frame " << f << ": the hip on the speck";
     EXPECT_TRUE(b[2].visible && b[3].visible) << "frame " << f;
   }
   EXPECT_TRUE(blind_confident) << "without heights the speck is the hip's: the test shows nothing";
   std::vector<TrackedMarker> out;
-  for (int f = 6; f < 9; ++f) out = seeing.Track(frame(f, {{speck, 15}, {{165.0 + f, 90}, 15}}));
+  for (int f = 6; f < 9; ++f)
+    out = seeing.Track(StandingLeg(f, {{speck, 15}, {{165.0 + f, 90}, 15}}));
   ASSERT_TRUE(out[0].visible);
   EXPECT_NEAR((out[0].pixel - Eigen::Vector2d(173, 90)).norm(), 0, 0.5);
   EXPECT_GE(out[0].confidence, 0.9);
   // The other leg's ankle swung up to v = 70, above the hip (v = 90): the hip is dropped.
-  out = seeing.Track(frame(9, {{{174, 90}, 15}, {{120, 70}, 140}}));
+  out = seeing.Track(StandingLeg(9, {{{174, 90}, 15}, {{120, 70}, 140}}));
   ASSERT_TRUE(out[4].visible);
   EXPECT_FALSE(out[0].visible);
+}
+
+// A candidate by the floor is refused while the hip is searched for, not only dropped after:
+// a hip found again with no motion to go by takes its most confident candidate, and the
+// floor's speck (a whole dot) outranks the hip's own dot, a third of it hidden. The hip is
+// placed on its own dot.
+TEST(ColorMarkerTrackerTest, HipSearchPassesOverACandidateByTheFloor) {
+  ColorMarkerTracker tracker = HipChain(true);
+  const cv::Point2d speck(60, 205), hip(170, 90);
+  for (int f = 0; f < 3; ++f) tracker.Track(StandingLeg(f, {{speck, 15}}));
+  cv::Mat frame = StandingLeg(3, {{speck, 15}, {hip, 15}});
+  frame(cv::Rect(static_cast<int>(hip.x) + 2, static_cast<int>(hip.y) - 6, 6, 12)) =
+      cv::Scalar(110, 110, 110);  // the floor grey (value 110, no saturation)
+  const std::vector<TrackedMarker> out = tracker.Track(frame);
+  ASSERT_TRUE(out[0].visible);
+  EXPECT_LT((out[0].pixel - Eigen::Vector2d(hip.x, hip.y)).norm(), 3.0) << out[0].pixel.transpose();
+}
+
+// Nor can a hidden hip claim a dot by the floor as its colour (seed-33 stress_09: a magenta
+// foot refused for four frames as a red hip's). The foot's gate is learned at hue 24 and its
+// dot shows 19, nearer the hip's 15: without heights the foot is refused as the hidden hip's
+// in every frame; with them it is the foot's from the frame after the floor is known.
+TEST(ColorMarkerTrackerTest, HiddenHipDoesNotClaimADotByTheFloor) {
+  ColorMarkerTracker blind = HipChain(false, 24), seeing = HipChain(true, 24);
+  for (int f = 0; f < 5; ++f) {
+    const std::vector<TrackedMarker> a = blind.Track(StandingLeg(f, {}, 19));
+    EXPECT_FALSE(a[3].visible) << "frame " << f << ": without heights the test shows nothing";
+    const std::vector<TrackedMarker> b = seeing.Track(StandingLeg(f, {}, 19));
+    EXPECT_FALSE(b[0].visible) << "frame " << f;
+    if (f >= 1) {
+      ASSERT_TRUE(b[3].visible) << "frame " << f;
+      EXPECT_NEAR((b[3].pixel - Eigen::Vector2d(150.0 + f, 210)).norm(), 0, 0.5) << "frame " << f;
+    }
+  }
 }
 
 }  // namespace
