@@ -297,6 +297,49 @@ TEST(VideoIo, KeptFramesAreNeverOverwrittenAndReleasedOnesAreReused) {
   fs::remove_all(dir);
 }
 
+// The colour-learning pass (track_video.cc): the first frames read or skipped, kept as
+// decoded, then read again from the first after Rewind and on to the end. Every frame must be
+// the same bytes as a plain read gives (the kept ones are converted later, on the reading
+// thread, from a copy of the decoder's planes), for an upright and a turned stream, whether
+// the learning stopped inside the kept stretch or read all of it.
+TEST(VideoIo, ReplayedFramesAreThoseOfAPlainRead) {
+  const fs::path dir = TempDir(), clip = dir / "clip.mp4", turned = dir / "turned.mp4";
+  WritePatternClip(clip);
+  ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() +
+                    "' -c copy -metadata:s:v:0 rotate=90 '" + turned.string() + "'"));
+  for (const fs::path& file : {clip, turned}) {
+    std::vector<cv::Mat> plain;
+    {
+      gaitkit::FrameReader reader(file);
+      cv::Mat frame;
+      while (reader.Read(&frame)) plain.push_back(frame.clone());
+    }
+    ASSERT_EQ(plain.size(), static_cast<std::size_t>(kFrames)) << file;
+    for (const int learned : {7, 25}) {  // frames read before Rewind (all 25 kept: the second)
+      gaitkit::FrameReader reader(file, 3);
+      reader.KeepForReplay(25);
+      cv::Mat frame;
+      for (int k = 0; k < learned; ++k) {
+        if (k % 3 != 0) {
+          ASSERT_TRUE(reader.Skip()) << file << " frame " << k;
+          continue;
+        }
+        ASSERT_TRUE(reader.Read(&frame)) << file << " frame " << k;
+        EXPECT_EQ(cv::norm(frame, plain[k], cv::NORM_INF), 0) << file << " learning frame " << k;
+      }
+      reader.Rewind();
+      int k = 0;
+      for (; reader.Read(&frame); ++k) {
+        ASSERT_LT(k, kFrames) << file;
+        ASSERT_EQ(frame.size(), plain[k].size()) << file << " frame " << k;
+        EXPECT_EQ(cv::norm(frame, plain[k], cv::NORM_INF), 0) << file << " frame " << k;
+      }
+      EXPECT_EQ(k, kFrames) << file << " after " << learned << " frames learned";
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST(VideoIo, ReaderStopsCleanlyWhenDestroyedEarly) {
   const fs::path dir = TempDir(), file = dir / "clip.mp4";
   WritePatternClip(file);

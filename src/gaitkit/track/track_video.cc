@@ -1,7 +1,6 @@
 #include "gaitkit/track/track_video.h"
 
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -31,14 +30,16 @@ double PlaneScale(const WalkingPlane& plane) {
 // seen enough). At most 20 frames, spread evenly over the stretch (or over the whole clip when
 // it is shorter): 60 frames at 30/s made the learning pass a third of `track` on a 10 s 720p
 // clip (bench/speed.sh), while a short clip still gets as many frames to learn from as a long
-// one. The stretch is decoded once: its frames are held until the gates are known and then
-// tracked, so it is capped at kLearnHeldBytes of frames (1280x720: 145 frames, 2.4 s at 60 fps;
-// 1920x1080: 64 frames; 640x480: 436 frames, all 3 s up to 145 fps). A second decode of the stretch instead
-// cost 1-1.4 s of 4.8-5.4 s on the 10 s 720p clip.
+// one. The stretch is decoded once: its frames are kept as decoded (FrameReader::KeepForReplay,
+// 4:2:0 YUV, half the bytes of BGR) until the gates are known and then tracked, so it is capped
+// at kLearnHeldBytes of such frames (1280x720: 145 frames, 2.4 s at 60 fps; 1920x1080: 64
+// frames; 640x480: 436 frames, all 3 s up to 145 fps). A second decode of the stretch instead
+// cost 1-1.4 s of 4.8-5.4 s on the 10 s 720p clip; holding it as BGR, 0.63 CPU-s of 6.1 in
+// first-touch page faults (perf).
 constexpr double kLearnSampleFps = 30;
 constexpr double kLearnSeconds = 3;
 constexpr int kMaxLearnFrames = 20;
-constexpr double kLearnHeldBytes = 384.0 * 1024 * 1024;
+constexpr double kLearnHeldBytes = 192.0 * 1024 * 1024;
 
 std::string ColourText(const SeenColour& c) {
   return "hue " + FormatSignificant(std::round(c.hue * 10) / 10, 6) + ", saturation " +
@@ -137,27 +138,30 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
   // over its start, held as they are read, so tracking then starts at frame 0 with the learned
   // gates. A marker whose nominal gate covers the background is not tracked at all.
   std::vector<bool> background_colour(markers.size(), false);
-  std::deque<cv::Mat> held;  // the frames read for learning, tracked first
   if (!colour_markers.empty()) {
     double diameter_px = 0;
     for (const MarkerSpec& m : colour_markers)
       diameter_px = std::max(diameter_px, m.size_m * PlaneScale(plane));
     ColourGateLearner learner(colour_markers, std::max(diameter_px, 2.0));
     if (model.learn_colour_gates) {
-      const double frame_bytes = 3.0 * width * height;
+      const double frame_bytes = 1.5 * width * height;  // 4:2:0 YUV, as kept
       const int last = std::max(1, std::min(static_cast<int>(std::lround(kLearnSeconds * report->fps)),
                                             static_cast<int>(kLearnHeldBytes / frame_bytes)));
       const int span = report->frames_expected > 0 ? std::min(last, report->frames_expected) : last;
       const int every = std::max({1, static_cast<int>(std::lround(report->fps / kLearnSampleFps)),
                                   span / kMaxLearnFrames});
+      capture.KeepForReplay(last);
       cv::Mat f;
-      for (int i = 0; i < last && learner.frames_examined() < kMaxLearnFrames && capture.Read(&f);
-           ++i) {
-        held.push_back(f);
-        if (i % every != 0) continue;
+      for (int i = 0; i < last && learner.frames_examined() < kMaxLearnFrames; ++i) {
+        if (i % every != 0) {
+          if (!capture.Skip()) break;
+          continue;
+        }
+        if (!capture.Read(&f)) break;
         learner.AddFrame(i, f);
         if (learner.frames_examined() % 5 == 0 && learner.Done()) break;
       }
+      capture.Rewind();
     }
     report->colour_learning_frames = learner.frames_examined();
     report->colour_hue_shift = learner.HueShift();
@@ -232,12 +236,7 @@ std::vector<MarkerRow> TrackVideo(const TrackModel& model, const WalkingPlane& p
   std::vector<int> visible_frames(markers.size(), 0);
   cv::Mat frame;
   for (int f = 0;; ++f) {
-    if (!held.empty()) {
-      frame = std::move(held.front());
-      held.pop_front();
-    } else if (!capture.Read(&frame)) {
-      break;  // the end, or a frame that failed to decode
-    }
+    if (!capture.Read(&frame)) break;  // the end, or a frame that failed to decode
     std::vector<MarkerRow> frame_rows;
     for (const MarkerSpec& m : markers) {
       frame_rows.push_back(

@@ -6,6 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 gaitkit_add_library(video
   SOURCES
+    compact_frame.cc
     frame_cache.cc
     frame_reader.cc
     huge_page_allocator.cc

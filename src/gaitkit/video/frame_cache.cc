@@ -13,13 +13,14 @@ namespace {
 // Frames handed over but not yet shrunk (2.7 MB each at 720p, shared with the decoder's).
 constexpr std::size_t kQueueFrames = 8;
 // Shrunk frames are kept in strips, one buffer each from HugePageAllocator, of as many as fit
-// in a decoded frame's bytes (four at half size): a 640x360 frame alone (0.7 MB) is below a
-// huge page, and 600 of them in fresh ordinary memory page-faulted 170 000 times (perf, the
-// 10 s 720p bench clip); and a strip that size takes a decoded frame's buffer once released
-// (the colour-learning stretch's, track_video.cc) rather than fresh memory, which on this
-// kind of VM costs ~1.7 ms per MiB at the first touch: 0.6 CPU-s of `run` on that clip.
+// in a kept 4:2:0 frame's bytes (1.5 a pixel; two BGR frames at half size): a 640x360 frame
+// alone (0.7 MB) is below a huge page, and 600 of them in fresh ordinary memory page-faulted
+// 170 000 times (perf, the 10 s 720p bench clip); and a strip that size takes the buffer of a
+// frame the colour-learning stretch kept (FrameReader::KeepForReplay, track_video.cc) once it
+// is tracked, rather than fresh memory, which on this kind of VM costs ~1.7 ms per MiB at the
+// first touch: 0.6 CPU-s of `run` on that clip.
 int StripFrames(cv::Size decoded, cv::Size shrunk) {
-  return std::max(1, decoded.area() / std::max(1, shrunk.area()));
+  return std::max(1, decoded.area() / std::max(1, 2 * shrunk.area()));
 }
 }  // namespace
 

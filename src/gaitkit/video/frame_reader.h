@@ -21,6 +21,8 @@
 #include <opencv2/core.hpp>
 #include <thread>
 
+#include "gaitkit/video/compact_frame.h"
+
 namespace gaitkit {
 
 class VideoDecoder;
@@ -43,19 +45,42 @@ class FrameReader {
   // the end of the video or at the first frame that fails to decode (a truncated or corrupt
   // file).
   bool Read(cv::Mat* frame);
+  // The next frame passed over unconverted (kept when it is one of the kept frames); false as
+  // for Read.
+  bool Skip();
+
+  // A second pass over the video's first frames without decoding them again: called before
+  // the first Read, it keeps the first `frames` frames as they are read (as decoded, half the
+  // bytes of BGR for 4:2:0 video: compact_frame.h); after Rewind, Read and Skip give the kept
+  // frames again, from the first, and then carry on where the reading had got to. Once only.
+  void KeepForReplay(int frames);
+  void Rewind();
 
  private:
+  // A decoded frame in the queue: converted on the decoding thread, or (a frame to keep)
+  // compact, converted by Read on the reading thread.
+  struct Decoded {
+    cv::Mat bgr;
+    CompactFrame compact;
+  };
   void Decode();
+  bool Next(Decoded* decoded);  // the next frame: replayed, or from the decoding thread
+  bool ToBgr(const Decoded& decoded, cv::Mat* frame);
 
   std::unique_ptr<VideoDecoder> decoder_;
   int width_ = 0, height_ = 0, frame_count_ = 0;
   double fps_ = 0;
   std::size_t capacity_;
+  // The reading thread's: the kept frames, and the converter for compact ones.
+  int keep_frames_ = 0, read_frames_ = 0;
+  bool rewound_ = false;
+  std::deque<CompactFrame> kept_, replay_;
+  BgrConverter converter_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<cv::Mat> queue_;
+  std::deque<Decoded> queue_;
   bool finished_ = false, stop_ = false;
-  std::thread thread_;  // last: started once everything above is set
+  std::thread thread_;  // started by the first Read or Skip
 };
 
 }  // namespace gaitkit

@@ -81,12 +81,14 @@ class HugePageMatAllocator : public cv::MatAllocator {
       return data;
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    // A released buffer: the smallest that holds `bytes` with at most as much again to spare
-    // (the overlay's frame cache fills buffers the size of a decoded frame, frame_cache.cc),
-    // one still resident before one whose pages were given back.
+    // A released buffer: the smallest that holds `bytes` with at most a quarter to spare
+    // (the overlay's frame cache fills buffers the size of a kept 4:2:0 frame, frame_cache.cc;
+    // one that took a BGR frame's, twice its size, left that frame's next one to fresh memory:
+    // 180 MB more of it in `run` on the 10 s 720p bench clip), one still resident before one
+    // whose pages were given back.
     auto found = pool_.end();
     for (auto it = pool_.begin(); it != pool_.end(); ++it) {
-      if (it->bytes < bytes || it->bytes > 2 * bytes) continue;
+      if (it->bytes < bytes || 4 * it->bytes > 5 * bytes) continue;
       if (found == pool_.end() || std::make_pair(!it->resident, it->bytes) <
                                       std::make_pair(!found->resident, found->bytes))
         found = it;

@@ -23,7 +23,7 @@ namespace gaitkit {
 // buffer is handed out again (the slabs are never freed); while more than kPooledBytes of
 // released buffers wait, the pages of the ones beyond go back to the system.
 cv::MatAllocator* HugePageAllocator();
-// Above the colour-learning stretch's 384 MiB (track_video.cc), so its frames, once tracked,
+// Above the colour-learning stretch's 192 MiB (track_video.cc), so its frames, once tracked,
 // stay resident for the overlay's frame cache to fill.
 inline constexpr std::size_t kPooledBytes = std::size_t{512} << 20;
 

@@ -1,6 +1,7 @@
 #include "gaitkit/video/video_decoder.h"
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/core.hpp>
 
 #include "gaitkit/util/error.h"
@@ -9,8 +10,10 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/display.h>
-#include <libswscale/swscale.h>
+#include <libavutil/imgutils.h>
 }
+
+#include "gaitkit/video/huge_page_allocator.h"
 
 namespace gaitkit {
 namespace {
@@ -37,15 +40,12 @@ void SetDecoderLogging(bool verbose) { av_log_set_level(verbose ? AV_LOG_WARNING
 struct VideoDecoder::Libav {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
-  SwsContext* sws = nullptr;
   AVPacket* packet = nullptr;
   AVFrame* frame = nullptr;
   int stream = -1;
   bool draining = false;  // the end of the file was reached: only buffered frames are left
-  cv::Mat upright;        // the converted frame before its turn, when the stream is turned
 
   ~Libav() {
-    sws_freeContext(sws);
     av_frame_free(&frame);
     av_packet_free(&packet);
     avcodec_free_context(&codec);
@@ -74,6 +74,7 @@ VideoDecoder::VideoDecoder(const std::filesystem::path& video) : av_(std::make_u
   Check(av_->packet && av_->frame, name + ": out of memory opening the video");
 
   quarter_turns_ = QuarterTurns(stream);
+  converter_ = std::make_unique<BgrConverter>(quarter_turns_);
   const bool sideways = quarter_turns_ % 2 == 1;
   width_ = sideways ? stream->codecpar->height : stream->codecpar->width;
   height_ = sideways ? stream->codecpar->width : stream->codecpar->height;
@@ -95,13 +96,61 @@ VideoDecoder::VideoDecoder(const std::filesystem::path& video) : av_(std::make_u
 VideoDecoder::~VideoDecoder() = default;
 
 bool VideoDecoder::Read(cv::Mat* bgr) {
+  if (!Receive()) return false;
+  AVFrame* f = av_->frame;
+  const bool converted =
+      !bgr || converter_->Convert(f->data, f->linesize, f->format, f->width, f->height, bgr);
+  av_frame_unref(f);
+  return converted;
+}
+
+bool VideoDecoder::ReadCompact(CompactFrame* out) {
+  if (!Receive()) return false;
+  AVFrame* f = av_->frame;
+  CompactFrame c;
+  c.format = f->format, c.width = f->width, c.height = f->height;
+  // Each plane's size with the frame's own strides (so that the conversion reads the same
+  // layout as from the decoder); a format whose planes this cannot size is kept as BGR.
+  std::size_t sizes[4] = {0, 0, 0, 0};
+  ptrdiff_t strides[4];
+  for (int p = 0; p < 4; ++p) strides[p] = f->linesize[p];
+  bool planar = av_image_fill_plane_sizes(sizes, static_cast<AVPixelFormat>(f->format), f->height,
+                                          strides) >= 0;
+  for (int p = 0; p < 4 && planar; ++p) planar = f->linesize[p] >= 0;
+  if (planar) {
+    std::size_t total = 0;
+    for (std::size_t s : sizes) total += (s + 63) / 64 * 64;  // each plane 64-byte aligned
+    c.bytes.allocator = HugePageAllocator();
+    c.bytes.create(1, static_cast<int>(total), CV_8UC1);
+    std::size_t at = 0;
+    for (int p = 0; p < 4; ++p) {
+      if (sizes[p] == 0) continue;
+      std::memcpy(c.bytes.data + at, f->data[p], sizes[p]);
+      c.offset[p] = static_cast<int>(at), c.stride[p] = f->linesize[p];
+      at += (sizes[p] + 63) / 64 * 64;
+    }
+  } else {
+    // Kept as BGR, not yet turned (the kept frame's conversion turns it).
+    cv::Mat bgr;
+    bgr.allocator = HugePageAllocator();
+    BgrConverter unturned(0);
+    if (!unturned.Convert(f->data, f->linesize, f->format, f->width, f->height, &bgr)) {
+      av_frame_unref(f);
+      return false;
+    }
+    c.format = AV_PIX_FMT_BGR24;
+    c.stride[0] = static_cast<int>(bgr.step[0]);
+    c.bytes = bgr.reshape(1, 1);
+  }
+  av_frame_unref(f);
+  *out = std::move(c);
+  return true;
+}
+
+bool VideoDecoder::Receive() {
   for (;;) {
     const int received = avcodec_receive_frame(av_->codec, av_->frame);
-    if (received == 0) {
-      if (bgr) return Convert(bgr);
-      av_frame_unref(av_->frame);
-      return true;
-    }
+    if (received == 0) return true;
     if (received != AVERROR(EAGAIN) || av_->draining) return false;  // the end, or an error
     // The decoder wants input: the next packet of our stream, or the end of the file.
     const int read = av_read_frame(av_->format, av_->packet);
@@ -119,33 +168,6 @@ bool VideoDecoder::Read(cv::Mat* bgr) {
     av_packet_unref(av_->packet);
     if (sent < 0) return false;  // a packet the decoder refuses: the video ends here
   }
-}
-
-bool VideoDecoder::Convert(cv::Mat* bgr) {
-  AVFrame* f = av_->frame;
-  const int w = f->width, h = f->height;
-  // Same weights as OpenCV's videoio, for the same pixels; the context is rebuilt only when
-  // the frame's size or format changes mid-stream.
-  av_->sws = sws_getCachedContext(av_->sws, w, h, static_cast<AVPixelFormat>(f->format), w, h,
-                                  AV_PIX_FMT_BGR24, SWS_BICUBIC, nullptr, nullptr, nullptr);
-  if (!av_->sws) {
-    av_frame_unref(f);
-    return false;
-  }
-  cv::Mat& target = quarter_turns_ == 0 ? *bgr : av_->upright;
-  if (target.rows != h || target.cols != w || target.type() != CV_8UC3)
-    target.create(h, w, CV_8UC3);
-  uint8_t* planes[4] = {target.data, nullptr, nullptr, nullptr};
-  int strides[4] = {static_cast<int>(target.step[0]), 0, 0, 0};
-  const int rows = sws_scale(av_->sws, f->data, f->linesize, 0, h, planes, strides);
-  av_frame_unref(f);
-  if (rows != h) return false;
-  if (quarter_turns_ != 0) {
-    static constexpr cv::RotateFlags kTurn[] = {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_180,
-                                                cv::ROTATE_90_COUNTERCLOCKWISE};
-    cv::rotate(av_->upright, *bgr, kTurn[quarter_turns_ - 1]);
-  }
-  return true;
 }
 
 }  // namespace gaitkit

@@ -11,6 +11,8 @@
 #include <memory>
 #include <opencv2/core.hpp>
 
+#include "gaitkit/video/compact_frame.h"
+
 namespace gaitkit {
 
 // FFmpeg's own messages (process-wide): warnings and errors when verbose, none otherwise (our
@@ -38,12 +40,17 @@ class VideoDecoder {
   // truncated file ends there, frames are never skipped: a skipped frame would shift every
   // later frame's time).
   bool Read(cv::Mat* bgr);
+  // The next frame as decoded, not converted (compact_frame.h); false as for Read. A
+  // BgrConverter of quarter_turns() turns it into what Read would have given.
+  bool ReadCompact(CompactFrame* frame);
+  int quarter_turns() const { return quarter_turns_; }
 
  private:
   struct Libav;
-  bool Convert(cv::Mat* bgr);
+  bool Receive();  // the next decoded frame into av_->frame
 
   std::unique_ptr<Libav> av_;
+  std::unique_ptr<BgrConverter> converter_;
   int width_ = 0, height_ = 0, count_ = 0;
   double fps_ = 0;
   int quarter_turns_ = 0;  // clockwise turns that make a frame upright (0-3)
