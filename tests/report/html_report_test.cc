@@ -164,7 +164,13 @@ TEST_F(ReportTest, AStrideKeptOutOfTheMeansIsNotTheOneDrawn) {
   // 0.81 s long, as the right leg's): the strip and the stills take each leg's first kept one.
   // dove_slow has one whole stride per leg; the left one refused leaves the right one drawn.
   const fs::path dir = CopyTrial("kept_out");
-  ASSERT_THAT(Find(BuildTrialReport(dir), "stick_figures")->svg, HasSubstr("left, stride 0"));
+  const TrialReport before = BuildTrialReport(dir);
+  ASSERT_THAT(Find(before, "stick_figures")->svg, HasSubstr("left, stride 0"));
+  // The hip-height figure bounds the refused stride in grey (gnuplot's svg: rgb(153, 153, 153))
+  // and says so; with every stride kept, no grey line and no such title.
+  const std::string grey = "rgb(153, 153, 153)", said = "grey: strides kept out of the means";
+  EXPECT_THAT(Find(before, "hip_height_speed")->svg, Not(HasSubstr(grey)));
+  EXPECT_THAT(Find(before, "hip_height_speed")->svg, Not(HasSubstr(said)));
   std::istringstream in(ReadText(dir / "strides.csv"));
   std::string out, line;
   for (bool header = true; std::getline(in, line); header = false) {
@@ -181,6 +187,10 @@ TEST_F(ReportTest, AStrideKeptOutOfTheMeansIsNotTheOneDrawn) {
   EXPECT_THAT(sticks->svg, HasSubstr("right, stride 0"));
   EXPECT_THAT(sticks->svg, Not(HasSubstr("left, stride 0")));
   EXPECT_THAT(sticks->svg, HasSubstr("none kept: left"));
+  const ReportFigure* hip = Find(report, "hip_height_speed");
+  ASSERT_TRUE(hip->Drawn()) << hip->left_out;
+  EXPECT_THAT(hip->svg, HasSubstr(grey));
+  EXPECT_THAT(hip->svg, HasSubstr(said));
   // The overlay stills take their moments from the same first kept stride.
   const TrialFolder t = ReadTrialFolder(dir);
   ASSERT_TRUE(t.strides.has_value());

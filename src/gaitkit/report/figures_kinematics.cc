@@ -26,6 +26,8 @@ using Rows = std::vector<std::vector<double>>;
 constexpr const char* kSection = "kinematics";
 
 std::string Colour(const char* c) { return std::string("lc rgb '") + c + "'"; }
+// What is measured but kept out of the means.
+constexpr const char* kRefusedColour = "#999999";
 
 const std::vector<LegSeries>& NeedJoints(const TrialFolder& t, std::vector<LegSeries>* cache) {
   Check(t.joints.has_value(), t.Reason("joints.csv"));
@@ -313,14 +315,20 @@ GnuplotFigure HipFigure(const TrialFolder& t, std::vector<LegSeries>* cache) {
   const std::vector<LegSeries>& legs = NeedJoints(t, cache);
   GnuplotFigure f;
   f.height_mm = 100;
-  std::ostringstream arrows;
+  // A stride kept out of the means (strides.csv's status) is bounded in grey, drawn first, so
+  // that a touchdown it shares with a kept stride shows in the leg's colour: a refused "stride"
+  // may be two read as one, and marked like the others it reads as a measured one.
+  std::ostringstream kept_arrows, refused_arrows;
+  bool any_refused = false;
   if (t.strides) {
     for (const StrideRow& r : ReadStrideRows(*t.strides)) {
       std::size_t l = 0;
       while (l < legs.size() && legs[l].leg != r.leg) ++l;
+      any_refused = any_refused || !r.Kept();
       for (double x : {r.touchdown_s, r.next_touchdown_s}) {
-        arrows << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 3 "
-               << Colour(LegColour(l)) << "\n";
+        (r.Kept() ? kept_arrows : refused_arrows)
+            << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 3 "
+            << Colour(r.Kept() ? LegColour(l) : kRefusedColour) << "\n";
       }
     }
   }
@@ -342,7 +350,10 @@ GnuplotFigure HipFigure(const TrialFolder& t, std::vector<LegSeries>* cache) {
   }
   std::ostringstream s;
   s << "set multiplot layout 2,1\nset grid lc rgb '#dddddd'\nset key top right horizontal\n"
-    << arrows.str() << "set title 'hip height (dotted lines: touchdowns bounding whole strides)'\n"
+    << refused_arrows.str() << kept_arrows.str()
+    << (any_refused ? "set title 'hip height (dotted: touchdowns bounding whole strides; grey: "
+                      "strides kept out of the means)'\n"
+                    : "set title 'hip height (dotted lines: touchdowns bounding whole strides)'\n")
     << "set ylabel 'hip y (mm)'\nunset xlabel\nplot ";
   for (std::size_t l = 0; l < legs.size(); ++l) {
     s << (l ? ", " : "") << "$h" << l << " using 1:2 with lines lw 1.5 "
@@ -389,7 +400,8 @@ std::vector<ReportFigure> KinematicsFigures(const TrialFolder& t) {
   out.push_back(PlanFigure("hip_height_speed", kSection, "Hip height and forward speed",
                            "The fitted hip's height (y of joints.csv's sagittal frame) and its forward "
                            "speed (5-frame central difference) over time; dotted: the "
-                           "touchdowns that bound each whole stride; dashed: the mean velocity.",
+                           "touchdowns that bound each whole stride (grey: a stride kept out of "
+                           "the means, strides.csv's status); dashed: the mean velocity.",
                            [&] { return HipFigure(t, &cache); }));
   return out;
 }
