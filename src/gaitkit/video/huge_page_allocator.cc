@@ -15,8 +15,11 @@ namespace gaitkit {
 namespace {
 
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
-// Buffers from this size up are carved from slabs; smaller ones are ordinary memory.
-constexpr std::size_t kSlabbedBytes = std::size_t{1} << 20;
+// Buffers from this size up are carved from slabs; smaller ones are ordinary memory. A 640x480
+// frame kept as decoded (0.46 MB, compact_frame.h) or as BGR (0.92 MB) is slabbed: as ordinary
+// memory each such buffer was a fresh mapping faulted in 4 KiB pages (bundled dove_slow:
+// `track`'s system time 0.19-0.47 s, slabbed 0.14-0.18 s).
+constexpr std::size_t kSlabbedBytes = std::size_t{256} << 10;
 constexpr std::size_t kSlabBytes = std::size_t{64} << 20;  // 32 huge pages
 constexpr std::size_t kAlignBytes = 64;
 

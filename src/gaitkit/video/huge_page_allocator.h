@@ -19,7 +19,7 @@ namespace gaitkit {
 
 // A process-wide allocator (it outlives every Mat that uses it). Set it on an empty Mat before
 // create() (or before a read that creates it): `m.allocator = HugePageAllocator();`. Buffers
-// under 1 MiB are ordinary memory, not pooled; larger ones are 64-byte aligned. Every released
+// under 256 KiB are ordinary memory, not pooled; larger ones are 64-byte aligned. Every released
 // buffer is handed out again (the slabs are never freed); while more than kPooledBytes of
 // released buffers wait, the pages of the ones beyond go back to the system.
 cv::MatAllocator* HugePageAllocator();
