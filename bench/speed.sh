@@ -94,6 +94,11 @@ bench_file() {
   row "gaitkit run (overlay, default)" "$run" "$run_cpu"
   [ -n "${run_half:-}" ] && row "gaitkit run (--overlay-scale $other_scale)" "$run_half" "$run_half_cpu"
   echo "run stages: $stages"
+  # The fit stage of this real run (not fit_bench's clean leg): its legs are fitted side by
+  # side, so the stage is the slowest leg's time; the goal is <= 0.1 s per 1000 frames per leg.
+  local fit_s; fit_s=$(grep -o 'fit [0-9.e+-]* s' <<<"$stages" | awk '{print $2}')
+  [ -n "$fit_s" ] && awk -v t="$fit_s" -v f="$frames" \
+    'BEGIN{printf "run fit stage: %.3f s per 1000 frames (the slowest leg; goal <= 0.1)\n", t*1000/f}'
   [ -n "$half_stages" ] && echo "run stages at --overlay-scale $other_scale: $half_stages"
   return 0
 }
