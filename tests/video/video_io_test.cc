@@ -301,13 +301,17 @@ TEST(VideoIo, KeptFramesAreNeverOverwrittenAndReleasedOnesAreReused) {
 // decoded, then read again from the first after Rewind and on to the end. Every frame must be
 // the same bytes as a plain read gives (the kept ones are converted later, on the reading
 // thread, from a copy of the decoder's planes), for an upright and a turned stream, whether
-// the learning stopped inside the kept stretch or read all of it.
+// the learning stopped inside the kept stretch or read all of it; and for a paletted stream
+// (PNG frames in 8-bit palette: a plane with no rows, only the palette).
 TEST(VideoIo, ReplayedFramesAreThoseOfAPlainRead) {
-  const fs::path dir = TempDir(), clip = dir / "clip.mp4", turned = dir / "turned.mp4";
+  const fs::path dir = TempDir(), clip = dir / "clip.mp4", turned = dir / "turned.mp4",
+                 paletted = dir / "paletted.mkv";
   WritePatternClip(clip);
   ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() +
                     "' -c copy -metadata:s:v:0 rotate=90 '" + turned.string() + "'"));
-  for (const fs::path& file : {clip, turned}) {
+  ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() +
+                    "' -c:v png -pix_fmt pal8 '" + paletted.string() + "'"));
+  for (const fs::path& file : {clip, turned, paletted}) {
     std::vector<cv::Mat> plain;
     {
       gaitkit::FrameReader reader(file);

@@ -33,7 +33,7 @@ bool BgrConverter::Convert(const CompactFrame& frame, cv::Mat* bgr) {
   if (frame.empty()) return false;
   const uint8_t* data[4] = {nullptr, nullptr, nullptr, nullptr};
   for (int p = 0; p < 4; ++p) {
-    if (frame.stride[p] != 0) data[p] = frame.bytes.data + frame.offset[p];
+    if (frame.offset[p] >= 0) data[p] = frame.bytes.data + frame.offset[p];
   }
   return Convert(data, frame.stride.data(), frame.format, frame.width, frame.height, bgr);
 }

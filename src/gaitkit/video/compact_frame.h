@@ -21,7 +21,8 @@ struct CompactFrame {
   cv::Mat bytes;     // the planes back to back (1 row of bytes; HugePageAllocator's buffer)
   int format = -1;   // FFmpeg's AVPixelFormat
   int width = 0, height = 0;
-  std::array<int, 4> stride{}, offset{};  // each plane's row stride and start in `bytes`
+  std::array<int, 4> stride{};                  // each plane's row stride (0: no rows, a palette)
+  std::array<int, 4> offset{-1, -1, -1, -1};    // each plane's start in `bytes`; -1: no plane
   bool empty() const { return bytes.empty(); }
 };
 

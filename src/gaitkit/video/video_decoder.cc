@@ -109,38 +109,29 @@ bool VideoDecoder::ReadCompact(CompactFrame* out) {
   AVFrame* f = av_->frame;
   CompactFrame c;
   c.format = f->format, c.width = f->width, c.height = f->height;
-  // Each plane's size with the frame's own strides (so that the conversion reads the same
-  // layout as from the decoder); a format whose planes this cannot size is kept as BGR.
+  // Each plane's size with the frame's own strides, so that the conversion reads the same
+  // layout as from the decoder. A layout this cannot size (a hardware or bitstream format)
+  // libswscale cannot convert either: Read would fail on it too.
   std::size_t sizes[4] = {0, 0, 0, 0};
   ptrdiff_t strides[4];
   for (int p = 0; p < 4; ++p) strides[p] = f->linesize[p];
-  bool planar = av_image_fill_plane_sizes(sizes, static_cast<AVPixelFormat>(f->format), f->height,
-                                          strides) >= 0;
-  for (int p = 0; p < 4 && planar; ++p) planar = f->linesize[p] >= 0;
-  if (planar) {
-    std::size_t total = 0;
-    for (std::size_t s : sizes) total += (s + 63) / 64 * 64;  // each plane 64-byte aligned
-    c.bytes.allocator = HugePageAllocator();
-    c.bytes.create(1, static_cast<int>(total), CV_8UC1);
-    std::size_t at = 0;
-    for (int p = 0; p < 4; ++p) {
-      if (sizes[p] == 0) continue;
-      std::memcpy(c.bytes.data + at, f->data[p], sizes[p]);
-      c.offset[p] = static_cast<int>(at), c.stride[p] = f->linesize[p];
-      at += (sizes[p] + 63) / 64 * 64;
-    }
-  } else {
-    // Kept as BGR, not yet turned (the kept frame's conversion turns it).
-    cv::Mat bgr;
-    bgr.allocator = HugePageAllocator();
-    BgrConverter unturned(0);
-    if (!unturned.Convert(f->data, f->linesize, f->format, f->width, f->height, &bgr)) {
-      av_frame_unref(f);
-      return false;
-    }
-    c.format = AV_PIX_FMT_BGR24;
-    c.stride[0] = static_cast<int>(bgr.step[0]);
-    c.bytes = bgr.reshape(1, 1);
+  bool sized = av_image_fill_plane_sizes(sizes, static_cast<AVPixelFormat>(f->format), f->height,
+                                         strides) >= 0;
+  for (int p = 0; p < 4 && sized; ++p) sized = f->linesize[p] >= 0;
+  if (!sized) {
+    av_frame_unref(f);
+    return false;
+  }
+  std::size_t total = 0;
+  for (std::size_t s : sizes) total += (s + 63) / 64 * 64;  // each plane 64-byte aligned
+  c.bytes.allocator = HugePageAllocator();
+  c.bytes.create(1, static_cast<int>(total), CV_8UC1);
+  std::size_t at = 0;
+  for (int p = 0; p < 4; ++p) {
+    if (sizes[p] == 0) continue;
+    std::memcpy(c.bytes.data + at, f->data[p], sizes[p]);
+    c.offset[p] = static_cast<int>(at), c.stride[p] = f->linesize[p];
+    at += (sizes[p] + 63) / 64 * 64;
   }
   av_frame_unref(f);
   *out = std::move(c);
