@@ -319,12 +319,10 @@ GnuplotFigure HipFigure(const TrialFolder& t, std::vector<LegSeries>* cache) {
   // that a touchdown it shares with a kept stride shows in the leg's colour: a refused "stride"
   // may be two read as one, and marked like the others it reads as a measured one.
   std::ostringstream kept_arrows, refused_arrows;
-  bool any_refused = false;
   if (t.strides) {
     for (const StrideRow& r : ReadStrideRows(*t.strides)) {
       std::size_t l = 0;
       while (l < legs.size() && legs[l].leg != r.leg) ++l;
-      any_refused = any_refused || !r.Kept();
       for (double x : {r.touchdown_s, r.next_touchdown_s}) {
         (r.Kept() ? kept_arrows : refused_arrows)
             << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 3 "
@@ -351,9 +349,10 @@ GnuplotFigure HipFigure(const TrialFolder& t, std::vector<LegSeries>* cache) {
   std::ostringstream s;
   s << "set multiplot layout 2,1\nset grid lc rgb '#dddddd'\nset key top right horizontal\n"
     << refused_arrows.str() << kept_arrows.str()
-    << (any_refused ? "set title 'hip height (dotted: touchdowns bounding whole strides; grey: "
-                      "strides kept out of the means)'\n"
-                    : "set title 'hip height (dotted lines: touchdowns bounding whole strides)'\n")
+    << (refused_arrows.str().empty()
+            ? "set title 'hip height (dotted lines: touchdowns bounding whole strides)'\n"
+            : "set title 'hip height (dotted: touchdowns bounding whole strides; grey: strides "
+              "kept out of the means)'\n")
     << "set ylabel 'hip y (mm)'\nunset xlabel\nplot ";
   for (std::size_t l = 0; l < legs.size(); ++l) {
     s << (l ? ", " : "") << "$h" << l << " using 1:2 with lines lw 1.5 "
