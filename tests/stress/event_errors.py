@@ -7,7 +7,8 @@ only the events themselves say which rule, profile and frame rate did it. Reads,
 WORK/<scene>/run/events.csv (what stress_scene_test wrote, with GAITKIT_STRESS_WORK=WORK) and
 WORK/<scene>/scene/truth.json, and the scene's frame rate and swing profile from
 SCENES/<scene>/scene.yaml. Each event is matched to the nearest truth event of its leg and
-type; one further than a stride away is unmatched and counted apart.
+type; one further than 400 ms from any (about a stride of the slowest scenes) is unmatched
+and counted apart.
 
     python3 tests/stress/event_errors.py SCENES WORK            # the summary per rule
     python3 tests/stress/event_errors.py SCENES WORK --events   # and every event
@@ -79,7 +80,7 @@ def main():
     groups = {}
     unmatched = 0
     for r in rows:
-        # An event a stride or more from any truth event of its kind is no timing error.
+        # An event 400 ms or more from any truth event of its kind is no timing error.
         if r["error_ms"] is None or abs(r["error_ms"]) > 400:
             unmatched += 1
             continue
