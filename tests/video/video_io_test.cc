@@ -99,6 +99,12 @@ INSTANTIATE_TEST_SUITE_P(BgrAndI420, VideoIoPipe, ::testing::Values(false, true)
 // Runs `command` in a shell and says whether it exited 0 (ffmpeg re-muxing a test clip).
 bool Shell(const std::string& command) { return std::system(command.c_str()) == 0; }
 
+// `clip`'s stream copied into `turned` with a display matrix of +90 deg (a phone held turned).
+bool TurnedCopy(const fs::path& clip, const fs::path& turned) {
+  return Shell("ffmpeg -v error -y -i '" + clip.string() + "' -c copy -metadata:s:v:0 rotate=90 '" +
+               turned.string() + "'");
+}
+
 // Our decoder against OpenCV's videoio, the product's reader before issue 14 (and the one
 // everyone's OpenCV scripts use): the same frame count, rate and size, and every pixel of every
 // frame the same (both convert with libswscale's bicubic weights), on the bundled sample and
@@ -153,8 +159,7 @@ TEST(VideoDecoder, TurnedVideoComesOutAsFfmpegShowsIt) {
   const fs::path dir = TempDir(), clip = dir / "clip.mp4", turned = dir / "turned.mp4",
                  shown = dir / "shown.ppm";
   WritePatternClip(clip);
-  ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() +
-                    "' -c copy -metadata:s:v:0 rotate=90 '" + turned.string() + "'"));
+  ASSERT_TRUE(TurnedCopy(clip, turned));
   ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + turned.string() + "' -frames:v 1 '" +
                     shown.string() + "'"));
   gaitkit::VideoDecoder plain(clip), decoder(turned);
@@ -307,8 +312,7 @@ TEST(VideoIo, ReplayedFramesAreThoseOfAPlainRead) {
   const fs::path dir = TempDir(), clip = dir / "clip.mp4", turned = dir / "turned.mp4",
                  paletted = dir / "paletted.mkv";
   WritePatternClip(clip);
-  ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() +
-                    "' -c copy -metadata:s:v:0 rotate=90 '" + turned.string() + "'"));
+  ASSERT_TRUE(TurnedCopy(clip, turned));
   ASSERT_TRUE(Shell("ffmpeg -v error -y -i '" + clip.string() +
                     "' -c:v png -pix_fmt pal8 '" + paletted.string() + "'"));
   for (const fs::path& file : {clip, turned, paletted}) {
