@@ -112,6 +112,52 @@ TEST(ContactDetectionTest, BridgedFramesDoNotTimeAnEvent) {
   EXPECT_THROW(DetectContacts(t, bridged, FixedThresholds(), std::vector<bool>(7, true)), Error);
 }
 
+// A 30 fps clip where the swing is seen only in the frame next to each stance (a smeared swing
+// whose marker is lost in between, seed-12 stress_02): the √h line needs a second frame in the
+// air, so each event is only bracketed by the last frame on the stance level and the first
+// clear of it, and is timed at their midpoint: within half a frame (16.7 ms) of the truth by
+// construction, where the speed threshold's crossing, whose central difference reaches into
+// the swing frame, put lift-offs 17-27 ms early and touchdowns as late. A dove-like walk:
+// 0.45 s strides, duty 0.65, 12 mm clearance on a sin² arc; events at uneven sub-frame phases.
+TEST(ContactDetectionTest, EventBetweenTwoSeenFramesIsTheirMidpoint) {
+  const double fps = 30, period = 0.45, stance = 0.65 * period, start = 0.113;
+  std::vector<double> t;
+  std::vector<Eigen::Vector2d> foot;
+  std::vector<bool> in_swing;
+  for (int k = 0; k < 62; ++k) {  // 2.07 s: the last stance 4 frames long
+    const double time = k / fps, u = time - start;
+    const double phase = u - period * std::floor(u / period);
+    const int n = static_cast<int>(std::floor(u / period));
+    double x = 0.15 * n, y = 0;
+    const bool swing = phase >= stance;
+    if (swing) {
+      const double s = (phase - stance) / (period - stance);
+      x += 0.15 * s * s * s * (10 - 15 * s + 6 * s * s);
+      y = 0.012 * std::pow(std::sin(std::numbers::pi * s), 2);
+    }
+    t.push_back(time);
+    foot.emplace_back(x, y);
+    in_swing.push_back(swing);
+  }
+  std::vector<bool> observed(t.size(), true);
+  for (std::size_t k = 1; k + 1 < t.size(); ++k)
+    observed[k] = !in_swing[k] || !in_swing[k - 1] || !in_swing[k + 1];
+  const ContactEvents e = DetectContacts(t, foot, ContactOptions{}, observed);
+  // The clip opens in a swing: touchdowns at 0.113 s + i × 0.45 s (5), lift-offs 0.2925 s
+  // after each of the first four.
+  ASSERT_EQ(e.touchdown_s.size(), 5u);
+  ASSERT_EQ(e.liftoff_s.size(), 4u);
+  const double half_frame = 0.5 / fps;
+  for (std::size_t i = 0; i < 5; ++i) {
+    SCOPED_TRACE("event " + std::to_string(i));
+    EXPECT_TRUE(e.touchdown_bracketed[i]);
+    EXPECT_LE(std::abs(e.touchdown_s[i] - (start + i * period)), half_frame);
+    if (i == 4) break;
+    EXPECT_TRUE(e.liftoff_bracketed[i]);
+    EXPECT_LE(std::abs(e.liftoff_s[i] - (start + i * period + stance)), half_frame);
+  }
+}
+
 // The floor level and the thresholds' scales come from seen frames (stress_09: a fit bridging
 // a foot out of view drew it 57 mm under the floor, the floor percentile followed it and no
 // stance was found). Here one swing of the three (frames 320-399, 13 % of the clip) is unseen

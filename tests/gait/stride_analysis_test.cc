@@ -116,10 +116,10 @@ TEST(StrideAnalysisTest, FewerThanTwoStridesWarns) {
 }
 
 // At 30 fps, a touchdown whose approach was not seen is timed by the speed threshold alone,
-// which can be a frame (33 ms, 7 % of the stride's measured 0.469 s) off: the stride it ends
-// is named in a warning. With every frame seen, none is. 0.9 s: two touchdowns per foot,
-// timed by the event shape the two feet share (event_shape_fit.h) where their frames were
-// seen.
+// which can be a frame (33 ms) off, and one only bracketed by two frames half a frame: the
+// stride they could move by over 5 % is named in a warning. With every frame seen, none is. 0.9 s:
+// two touchdowns per foot, timed by the event shape the two feet share (event_shape_fit.h) where
+// their frames were seen.
 TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   WalkSpec w;
   w.fps = 30;
@@ -128,7 +128,7 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   const auto timing = [](const GaitAnalysis& a) {
     std::vector<std::string> out;
     for (const std::string& s : a.warnings)
-      if (s.find("timed by the foot's speed alone") != std::string::npos) out.push_back(s);
+      if (s.find("timed without the foot's height") != std::string::npos) out.push_back(s);
     return out;
   };
   const GaitAnalysis seen = AnalyseGait(input, GaitOptions{});
@@ -136,7 +136,7 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   EXPECT_TRUE(timing(seen).empty()) << timing(seen)[0];
   // Leg 0 lands at 0.5037 s (frame 15.1): frames 15 (0.08 mm up) and 14 are the √h rule's;
   // frame 14 (0.467 s) unseen. Frames 15 and 16 around the event stay seen: the stride is
-  // kept.
+  // kept; the speed threshold's frame is 7 % of its measured 0.469 s.
   input.legs[0].observed.assign(input.time_s.size(), true);
   input.legs[0].observed[14] = false;
   const GaitAnalysis a = AnalyseGait(input, GaitOptions{});
@@ -144,23 +144,28 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   const std::vector<std::string> named = timing(a);
   ASSERT_EQ(named.size(), 1u) << ::testing::PrintToString(a.warnings);
   EXPECT_THAT(named[0], ::testing::HasSubstr("stride 0 of leg '" + a.legs[0].name +
-                                             "': the next touchdown was timed"));
+                                             "': the next touchdown (by the speed alone) was "
+                                             "timed"));
   EXPECT_THAT(named[0], ::testing::HasSubstr("33.3 ms"));
   EXPECT_THAT(named[0], ::testing::HasSubstr("up to 7 %"));
   // Unseen for 3 frames before it (12-14), the foot may have landed anywhere in them (a
   // robot's blurred tags at 30 fps, stress robot_03: 3.2 frames late): the warning counts
-  // them, 1 + 3 frames, 4 × 33.3 ms of the stride's measured 0.461 s. The lift-off at 0.35 s
-  // (frame 10.5, between seen frames) is counted the same: the speed at frame 11 rests on
-  // frame 12.
+  // them, 1 + 3 frames, and the first touchdown's half frame (with fewer windows left, the
+  // touchdowns' shape is no longer tested, and that touchdown at 0.0637 s is bracketed by
+  // frames 1 and 2): 4.5 × 33.3 ms of the stride's measured 0.477 s. The lift-off at 0.35 s
+  // (frame 10.5) lies between seen frames 10 (on the level) and 11 (in the air; 12, beyond it,
+  // unseen): their midpoint, half a frame.
   for (int k = 12; k <= 14; ++k) input.legs[0].observed[k] = false;
   const GaitAnalysis gap = AnalyseGait(input, GaitOptions{});
   ASSERT_EQ(gap.strides.size(), 2u);
   const std::vector<std::string> counted = timing(gap);
   ASSERT_EQ(counted.size(), 1u) << ::testing::PrintToString(gap.warnings);
-  EXPECT_THAT(counted[0], ::testing::HasSubstr(
-                              "its lift-off (4 frames) and the next touchdown (4 frames) were"));
+  EXPECT_THAT(counted[0], ::testing::HasSubstr("its touchdown (between two frames), its lift-off "
+                                               "(between two frames) and the next touchdown (by "
+                                               "the speed alone, 4 frames) were"));
+  EXPECT_NEAR(gap.strides[0].liftoff_s, 0.35, 1e-9);
   EXPECT_THAT(counted[0], ::testing::HasSubstr("where the foot was not seen"));
-  EXPECT_THAT(counted[0], ::testing::HasSubstr("up to 29 %, its duty factor by up to 0.289"));
+  EXPECT_THAT(counted[0], ::testing::HasSubstr("up to 31 %, its duty factor by up to 0.0698"));
 }
 
 // Stride velocity comes only from hips the markers placed at both touchdowns (stress seed 7

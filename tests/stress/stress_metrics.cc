@@ -96,24 +96,15 @@ constexpr Shortfall kShortfalls[] = {
     // point beyond 3 px each (a far-leg ankle moving 94 px a frame at 30 fps, 4.5 px behind its
     // centre, 0.77; a foot at 100 fps, 3.0 px behind, 1.0) was the gated core of a smear that
     // H.264 washed out toward its leading end, now under 0.5 (color_blob_detector.cc, "faint").
-    // LOOSENED at the merge of h25 (event rule) with h26 (tracking): each alone kept 3 strides
-    // (+7.2 % frequency); together the far (right) leg loses a touchdown and the one whole stride
-    // left starts at a touchdown timed by the speed threshold alone (0.391 s against the
-    // truth's 0.359 s, a frame late at 30 fps): +13.5 % frequency, -2.0 % velocity. The run
-    // does warn "only 1 whole stride (stride 0 of leg 'left') ... no other stride checks it".
-    // Cause not yet found (issue 12).
-    // 0.0483 since the √h line may start at the last frame above the stance level: the next
-    // touchdown of the right leg's stride 1 went from +28 to +7 ms, leaving its first touchdown
-    // (+26 ms, speed threshold, warned) uncancelled; 0.0273 before.
-    {"stress_02", "stride_frequency_error", 0.065},
-    {"stress_02", "velocity_error", 0.014},  // 0.0091 (stride velocity from placed hips only; 0.0084 before, 0.01996 at the h25 + h26 merge)
-    {"stress_02", "duty_factor_error", 0.17},  // 0.108 (h25; 0.1442 when first run)
+    // stress_02's stride_frequency_error, velocity_error, duty_factor_error and
+    // silent_bad_strides entries are gone: at 30 fps its events were timed by the speed
+    // threshold (lift-offs 17-27 ms early, touchdowns as late) or by a shape fitted to windows
+    // with nothing clear of the stance level (30-48 ms late); bracketed by the last frame on
+    // the level and the first clear of it, and the shape not tested on such windows, they are
+    // within half a frame: frequency -3.86 -> -0.16 %, velocity +0.27 -> -0.11 %, duty
+    // -0.146 -> -0.017. (Its silent bad stride, a touchdown timed by √h from a frame the fit
+    // bridged, was gone since events come from observed frames only.)
     {"stress_02", "bridged_visible_share", 0.15},  // 0.1 today
-    // Since h25 a stride is excused only by a warning naming it: right stride 0 is 8 % short
-    // of the truth and nothing names it. Its touchdown was timed by √h from an unobserved
-    // (prior-bridged) frame before the foot came into view (55 ms late; contact_detection.cc
-    // does not yet know which frames were observed).
-    {"stress_02", "silent_bad_strides", 2},  // 1 (h25)
     // stress_07's near_leg_missed_share entry is gone: 0.018 with smears found by matting, also
     // after a gap (0.033 with first detections confirmed in hindsight, 0.086 before).
     {"stress_08", "near_leg_missed_share", 0.12},  // 0.080 (hindsight; 0.0908 before)
@@ -121,7 +112,7 @@ constexpr Shortfall kShortfalls[] = {
     // Its linear-descent touchdowns come 6-11 ms late at 120 fps: the fitted foot settles
     // over the last 0.4 mm for two frames after the true landing (the leg fit, not the event
     // rule); timed by the shared shape now (+9.8 ms) instead of √h (+6.2 ms): 0.019 -> 0.026.
-    {"stress_08", "duty_factor_error", 0.04},  // 0.0262 (shared shape; 0.019 before)
+    {"stress_08", "duty_factor_error", 0.04},      // 0.0262 (shared shape; 0.019 before)
     {"stress_09", "near_leg_missed_share", 0.15},  // 0.0966 (h26; 0.256 before)
     {"stress_09", "bridged_visible_share", 0.22},  // 0.1429 (h26; 0.1538 h22)
     // stress_09's knee_ankle_rms_deg entry (2.06) is gone: 0.94 with doubtful points vetted and
@@ -144,7 +135,7 @@ constexpr Shortfall kShortfalls[] = {
     {"robot_01", "near_leg_missed_share", 0.093},  // 0.0615 (0.119 decoded alone)
     {"robot_01", "bridged_visible_share", 0.35},   // 0.230 (0.295)
     {"robot_03", "near_leg_missed_share", 0.24},   // 0.143 (0.153 at 0.2 s full searches)
-    {"robot_03", "duty_factor_error", 0.28},       // 0.059 (0.184)
+    {"robot_03", "duty_factor_error", 0.064},      // 0.042 (0.059 before events were bracketed)
     {"robot_03", "bridged_visible_share", 0.38},   // 0.227 (0.25)
     {"robot_03", "no_strides", 1},                 // 2 strides (1)
     {"robot_04", "near_leg_missed_share", 0.033},  // 0.0214 (0.0749)
@@ -206,7 +197,8 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
     // image for a marker outside it is as wrong as any (seed-7 scene 10: an ankle out of view
     // reported 40-53 px off with confidence 1 was missed while only markers in view counted).
     if (!visible) continue;
-    const double error = std::hypot(markers.Number(r, "u_px") - t.u, markers.Number(r, "v_px") - t.v);
+    const double error =
+        std::hypot(markers.Number(r, "u_px") - t.u, markers.Number(r, "v_px") - t.v);
     m.points.emplace_back(confidence, error);
     if (confidence >= 0.5) {
       ++m.confident_points;
@@ -238,7 +230,7 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
   std::map<std::pair<std::string, int>, const std::vector<std::string>*> truth_joint_at;
   for (const auto& r : truth_joints.rows)
     truth_joint_at[{truth_joints.At(r, "leg"), std::stoi(truth_joints.At(r, "frame"))}] = &r;
-  std::map<std::string, std::pair<double, int>> sq;          // per leg: sum of squares, count
+  std::map<std::string, std::pair<double, int>> sq;            // per leg: sum of squares, count
   std::map<std::string, std::pair<int, int>> bridged_visible;  // per leg: bridged, wholly visible
   for (const auto& r : joints.rows) {
     const std::string leg = joints.At(r, "leg");
@@ -258,7 +250,8 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
     }
   }
   for (const auto& [leg, acc] : sq) {
-    if (acc.second > 0) m.angle_rms_deg = std::max(m.angle_rms_deg, std::sqrt(acc.first / acc.second));
+    if (acc.second > 0)
+      m.angle_rms_deg = std::max(m.angle_rms_deg, std::sqrt(acc.first / acc.second));
   }
   for (const auto& [leg, bn] : bridged_visible) {
     // A leg wholly in view for under 10 frames says nothing about bridging.
@@ -273,9 +266,10 @@ StressMetrics MeasureStressRun(const fs::path& synth_dir, const fs::path& run_di
   for (const auto& r : strides.rows) {
     if (strides.At(r, "status") != "ok") continue;
     const double length = strides.Number(r, "stride_length_mm");
-    const bool off = std::abs(length / double(tg["stride_length_mm"]) - 1) > 0.05 ||
-                     std::abs(strides.Number(r, "stride_duration_s") *
-                                  double(tg["stride_frequency_hz"]) - 1) > 0.05;
+    const bool off =
+        std::abs(length / double(tg["stride_length_mm"]) - 1) > 0.05 ||
+        std::abs(strides.Number(r, "stride_duration_s") * double(tg["stride_frequency_hz"]) - 1) >
+            0.05;
     const std::string name =
         "stride " + strides.At(r, "stride") + " of leg '" + strides.At(r, "leg") + "'";
     bool named = false;
@@ -302,8 +296,10 @@ std::vector<TargetCheck> CheckTargets(const std::string& scene, const StressMetr
     }
     checks.push_back(c);
   };
-  add("confident_wrong_points", m.confident_wrong, 0, "0 points with confidence >= 0.5 beyond 3 px");
-  add("near_leg_missed_share", 1 - m.near_found_share, 0.02, "<= 0.02 of wholly visible near-leg markers");
+  add("confident_wrong_points", m.confident_wrong, 0,
+      "0 points with confidence >= 0.5 beyond 3 px");
+  add("near_leg_missed_share", 1 - m.near_found_share, 0.02,
+      "<= 0.02 of wholly visible near-leg markers");
   add("no_strides", m.gait_measured ? 0 : 1, 0, "stride means in summary.json");
   if (m.gait_measured) {
     add("stride_length_error", std::abs(m.stride_error), 0.01, "<= 0.01");
@@ -312,14 +308,16 @@ std::vector<TargetCheck> CheckTargets(const std::string& scene, const StressMetr
     add("duty_factor_error", std::abs(m.duty_error), 0.02, "<= 0.02");
   }
   add("knee_ankle_rms_deg", m.angle_rms_deg, 2.0, "<= 2 deg");
-  add("bridged_visible_share", m.bridged_visible_share, 0.05, "<= 0.05 of a wholly visible leg's frames");
+  add("bridged_visible_share", m.bridged_visible_share, 0.05,
+      "<= 0.05 of a wholly visible leg's frames");
   add("silent_bad_strides", m.silent_bad_strides, 0, "0 strides > 5 % off without a warning");
   return checks;
 }
 
 void PrintStressRow(const std::string& scene, const StressMetrics& m) {
   std::printf(
-      "| %s | %d/%d | %.3f | %.1f%% | %+.2f%% | %+.2f%% | %+.2f%% | %+.3f | %d | %.2f | %.1f%% | %d "
+      "| %s | %d/%d | %.3f | %.1f%% | %+.2f%% | %+.2f%% | %+.2f%% | %+.3f | %d | %.2f | %.1f%% | "
+      "%d "
       "| %d |\n",
       scene.c_str(), m.confident_wrong, m.confident_points, m.confident_max_error_px,
       100 * m.near_found_share, 100 * m.stride_error, 100 * m.frequency_error,

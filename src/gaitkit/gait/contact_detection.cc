@@ -18,12 +18,20 @@ namespace {
 // its force plates, so this rule stays until one passes both.) A foot whose
 // velocity is continuous leaves the floor with h ≈ ½·a·τ², so √h grows linearly with the time
 // τ since the event: the line through √h at the two frames nearest the event that stand
-// clear of the stance level (below), extended back to zero, gives the event. The stance
-// level is the median height over the stance, its noise the MAD; a result outside the frames
-// around the change keeps the threshold's time.
-double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::Vector2d>& foot_m,
-                   const std::vector<bool>& contact, const std::vector<bool>& observed, int k,
-                   const ContactOptions& options, double coarse_t) {
+// clear of the stance level (below), extended back to zero, gives the event; where it cannot,
+// the two frames that bracket the event (below). The stance level is the median height over
+// the stance, its noise the MAD; a result outside the frames around the change keeps the
+// threshold's time.
+struct RefinedEvent {
+  double t = 0;
+  bool bracketed = false;  // only known to lie between two frames: their midpoint
+};
+
+RefinedEvent RefineEvent(const std::vector<double>& time_s,
+                         const std::vector<Eigen::Vector2d>& foot_m,
+                         const std::vector<bool>& contact, const std::vector<bool>& observed, int k,
+                         const ContactOptions& options, double coarse_t) {
+  const RefinedEvent coarse{coarse_t, false};
   const int n = static_cast<int>(time_s.size());
   auto seen = [&](int j) { return observed.empty() || observed[j]; };
   const bool touchdown = contact[k];
@@ -31,11 +39,11 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   int a = touchdown ? k : k - 1, b = a;
   while (a > 0 && contact[a - 1]) --a;
   while (b + 1 < n && contact[b + 1]) ++b;
-  if (b - a + 1 < 3) return coarse_t;
+  if (b - a + 1 < 3) return coarse;
   std::vector<double> y;
   for (int j = a; j <= b; ++j)
     if (seen(j)) y.push_back(foot_m[j].y());
-  if (y.size() < 3) return coarse_t;
+  if (y.size() < 3) return coarse;
   const double level = UpperMedian(y);
   for (double& v : y) v = std::abs(v - level);
   const double noise = 1.4826 * UpperMedian(y);
@@ -45,35 +53,62 @@ double RefineEvent(const std::vector<double>& time_s, const std::vector<Eigen::V
   int j1 = (a + b) / 2;
   while (j1 >= 0 && j1 < n && foot_m[j1].y() - level <= gate) j1 += step;
   const int j2 = j1 + step, j0 = j1 - step;
-  if (j0 < 0 || j0 >= n || !seen(j0) || j1 < 0 || j1 >= n || !seen(j1)) return coarse_t;
+  if (j0 < 0 || j0 >= n || !seen(j0) || j1 < 0 || j1 >= n || !seen(j1)) return coarse;
+  // A stance glitch (a lone frame clear of the level: seed-33 stress_01, a doubtful point 0.5
+  // mm up in mid-stance) stops the walk far from the change; it says nothing of the event.
+  const double frame_s = std::abs(time_s[j1] - time_s[j0]);
+  const double change_s = 0.5 * (time_s[k - 1] + time_s[k]);
+  if (std::abs(0.5 * (time_s[j0] + time_s[j1]) - change_s) > 2.01 * frame_s) return coarse;
   // The line starts at the frame nearest the event that shows it: j0, the last frame under
   // the gate, when the foot there still stood clearly above the stance level (3 noise SDs),
   // else j1. At 30 fps the frame after j1 lies half a swing out, where √h bends toward the
   // apex, and a line through j1 and j2 put a sin² touchdown 38 ms late (a 14 mm swing: j0
   // 0.08 mm up, j1 6.6 mm, j2 13.7 mm); through j0 and j1, 0.4 ms. Worst event errors of this
   // rule alone (swing_profile_test.cc): sin² at 30 fps 37.9 -> 20.2 ms, at 60 fps 3.5 -> 1.4
-  // ms; sin^1.5 at 120 fps 5.2 -> 3.7 ms; linear descent at 60 fps 24.0 -> 20.4 ms. A j0 at
-  // the level says only that the event lies between j0 and j1.
-  int ja = j1, jz = j2;
+  // ms; sin^1.5 at 120 fps 5.2 -> 3.7 ms; linear descent at 60 fps 24.0 -> 20.4 ms.
   const double h0 = foot_m[j0].y() - level;
   if (h0 > 3 * noise && h0 > 0) {
-    ja = j0, jz = j1;
-  } else if (j2 < 0 || j2 >= n || !seen(j2)) {
-    return coarse_t;
+    const double h1 = foot_m[j1].y() - level;
+    if (!(h1 > h0)) return coarse;
+    const double r0 = std::sqrt(h0), r1 = std::sqrt(h1);
+    const double t = time_s[j0] - r0 * (time_s[j1] - time_s[j0]) / (r1 - r0);
+    // j0 in the air: the event lies between it and the frame beyond it, give or take the
+    // extrapolation's bias on a concave √h (half a frame).
+    const int jb = std::clamp(j0 - step, 0, n - 1);
+    const double lo = std::min(time_s[jb], time_s[j1]) - (touchdown ? 0 : 0.5 * frame_s);
+    const double hi = std::max(time_s[jb], time_s[j1]) + (touchdown ? 0.5 * frame_s : 0);
+    return t < lo || t > hi ? coarse : RefinedEvent{t, false};
   }
-  const double h1 = foot_m[ja].y() - level, h2 = foot_m[jz].y() - level;
-  if (!(h2 > h1)) return coarse_t;
+  // j0 on the level (issue 12, 30 fps): the event lies between j0 and j1, or, where the foot
+  // still rose under the gate at j0, just beyond j0. The √h line through j1 and j2 is kept
+  // where its zero falls between j0 and j1, or past j0 (before the frame beyond it) where the
+  // line itself puts j0 under the gate (a sin² dove rises under the gate for its first 5 ms,
+  // a third of a frame at 60 fps: the bundled samples' events). Elsewhere the line is wrong
+  // about the shape: a linear descent bends √h the other way, and its line's zero fell 40 ms
+  // (1.2 frames) past a j0 on the level, with j0 1.7 mm up by the line (seed-21 stress_03).
+  // There, and where no line can be drawn (j2 not seen: a smeared swing at 30 fps; or not
+  // above j1, the swing's apex within a frame), the event is the midpoint of j0 and j1,
+  // within half a frame of the truth when j0 stood on the floor (`bracketed`). (Clamping the
+  // line's zero to the nearer frame instead put a 30 fps linear-descent touchdown 21 ms off,
+  // swing_profile_test.) The speed threshold's time is no better there: its central
+  // difference reaches into the swing frame, and at 30 fps it put lift-offs 17-27 ms early
+  // and touchdowns as late (seed-12 stress_02). But a j1 under the contact threshold that j2
+  // does not rise above is a foot still settling after a touchdown, not in the air (seed-7
+  // stress_00: 0.26-0.45 mm for three frames of stance): the threshold's time stands.
+  const double t_lo = std::min(time_s[j0], time_s[j1]), t_hi = std::max(time_s[j0], time_s[j1]);
+  const double h1 = foot_m[j1].y() - level;
+  const RefinedEvent midpoint{0.5 * (t_lo + t_hi), true};
+  if (j2 < 0 || j2 >= n || !seen(j2)) return midpoint;
+  const double h2 = foot_m[j2].y() - level;
+  if (!(h2 > h1)) return h1 >= options.height_on_m ? midpoint : coarse;
   const double r1 = std::sqrt(h1), r2 = std::sqrt(h2);
-  const double t = time_s[ja] - r1 * (time_s[jz] - time_s[ja]) / (r2 - r1);
-  // The event lies between the first frame clear of the level and the frame beyond the last
-  // one on it (that one may be in the air, below the gate), give or take the extrapolation's
-  // bias on a concave √h (half a frame).
+  const double t = time_s[j1] - r1 * (time_s[j2] - time_s[j1]) / (r2 - r1);
+  if (t >= t_lo && t <= t_hi) return {t, false};
+  const bool past_j0 = touchdown ? t > t_hi : t < t_lo;
   const int jb = std::clamp(j0 - step, 0, n - 1);
-  const double half = 0.5 * std::abs(time_s[j1] - time_s[j0]);
-  const double lo = std::min(time_s[jb], time_s[j1]) - (touchdown ? 0 : half);
-  const double hi = std::max(time_s[jb], time_s[j1]) + (touchdown ? half : 0);
-  if (t < lo || t > hi) return coarse_t;
-  return t;
+  const bool before_jb = touchdown ? t <= time_s[jb] : t >= time_s[jb];
+  const double r0 = r1 + (r2 - r1) * (time_s[j0] - time_s[j1]) / (time_s[j2] - time_s[j1]);
+  return past_j0 && before_jb && r0 > 0 && r0 * r0 <= gate ? RefinedEvent{t, false} : midpoint;
 }
 
 }  // namespace
@@ -95,6 +130,7 @@ struct FootContacts {
   ContactEvents events;
   std::vector<ContactChange> changes;
   std::vector<double> coarse_s;
+  std::vector<bool> bracketed;  // per change: RefinedEvent::bracketed
   double excursion_m = 0;
 };
 
@@ -176,10 +212,11 @@ FootContacts ThresholdContacts(const std::vector<double>& time_s,
     if (std::abs(v1 - v0) > 1e-12) w = std::clamp((threshold - v0) / (v1 - v0), 0.0, 1.0);
     const double coarse = time_s[k - 1] + w * (time_s[k] - time_s[k - 1]);
     coarse_s.push_back(coarse);
-    changes.push_back({k, static_cast<bool>(out.contact[k]),
-                       options.refine_events
-                           ? RefineEvent(time_s, foot_m, out.contact, observed, k, used, coarse)
-                           : coarse});
+    const RefinedEvent refined =
+        options.refine_events ? RefineEvent(time_s, foot_m, out.contact, observed, k, used, coarse)
+                              : RefinedEvent{coarse, false};
+    changes.push_back({k, static_cast<bool>(out.contact[k]), refined.t});
+    foot.bracketed.push_back(refined.bracketed);
   }
   foot.excursion_m = excursion_m;
   return foot;
@@ -214,7 +251,9 @@ std::vector<ContactEvents> DetectContactsOfFeet(
       series[f].changes = feet[f].changes;
       series[f].clearance_m = feet[f].excursion_m;
     }
-    shaped = FitEventShapes(time_s, series, EventShapeOptions{});
+    EventShapeOptions shape_options;
+    shape_options.min_clear_height_m = options.refine_min_height_m;
+    shaped = FitEventShapes(time_s, series, shape_options);
   }
   std::vector<ContactEvents> out;
   for (std::size_t f = 0; f < feet.size(); ++f) {
@@ -227,6 +266,8 @@ std::vector<ContactEvents> DetectContactsOfFeet(
       (changes[i].touchdown ? ev.touchdown_s : ev.liftoff_s).push_back(t);
       (changes[i].touchdown ? ev.touchdown_refined : ev.liftoff_refined).push_back(refined);
       (changes[i].touchdown ? ev.touchdown_shaped : ev.liftoff_shaped).push_back(by_shape);
+      (changes[i].touchdown ? ev.touchdown_bracketed : ev.liftoff_bracketed)
+          .push_back(!by_shape && feet[f].bracketed[i]);
     }
     out.push_back(std::move(ev));
   }

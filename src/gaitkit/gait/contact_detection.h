@@ -60,6 +60,9 @@ struct ContactEvents {
   std::vector<bool> touchdown_refined, liftoff_refined;
   // Of those, the ones the trial's event shape timed (the rest: √h, or the threshold).
   std::vector<bool> touchdown_shaped, liftoff_shaped;
+  // Of the others, the ones the height only bracketed (the last frame on the stance level and
+  // the first clear of it, nothing to interpolate by): their midpoint, within half a frame.
+  std::vector<bool> touchdown_bracketed, liftoff_bracketed;
 };
 
 // `time_s` evenly spaced; `foot_m` the foot point per frame; `observed` per frame whether the

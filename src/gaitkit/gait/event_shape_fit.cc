@@ -1,7 +1,6 @@
 #include "gaitkit/gait/event_shape_fit.h"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <future>
@@ -414,6 +413,20 @@ TypeFit FitType(const std::vector<Window>& ws, const std::vector<FootEventSeries
   const int dof = points - 3 - events;
   if (dof < 1) return out;
   const double held_sse = FallbackSse(ws, fallback, options, scale_s);
+  // Fallback times that leave fewer than 4 frames in the air (no shape fits them) reject
+  // themselves, which is a test only where the windows show the shape: at least `min_events`
+  // of them hold a frame clear of the level (as the √h rule's gate counts it). Where they do
+  // not, the free fit found its times only by lifting stance frames into the air by a noise's
+  // worth (seed-12 stress_02 at 30 fps: three touchdowns, airborne frames 0.06-0.42 mm under a
+  // 3.2 mm top, timed 30-48 ms late, where √h or the frames' bracket put them 7-11 ms off),
+  // and the fallback stands. (At 30 fps each window may hold one frame in the air: three
+  // such windows clear of the level pin a noise-free sin² walk's touchdowns to 2-6 ms.)
+  int showing = 0;
+  for (const Window& w : ws) {
+    const double clear = std::max(4 * w.stance_sd_m, options.min_clear_height_m);
+    showing += std::any_of(w.h.begin(), w.h.end(), [&](double h) { return h > clear; });
+  }
+  if (!std::isfinite(held_sse) && showing < options.min_events) return out;
   const double free_sse = SharedSse(ws, fit.shape, fit.event_s, scale_s);
   out.fitted = true, out.sse = free_sse, out.points = points;
   const double f = (held_sse - free_sse) / events / std::max(free_sse / dof, 1e-300);

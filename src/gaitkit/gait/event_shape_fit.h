@@ -45,6 +45,9 @@ struct EventShapeOptions {
   double prior_exponent = 2.0, prior_exponent_sd = 0.3;
   // Fewest events of one type (over the feet) to pool a shape over (event_shape_fit.cc).
   int min_events = 3;
+  // A window frame is clear of the stance level above max(4 × the stance's noise, this): the
+  // √h rule's gate (ContactOptions::refine_min_height_m, which DetectContactsOfFeet passes).
+  double min_clear_height_m = 0.2e-3;
 };
 
 // One change of the contact state: the first frame of the new state, whether it is a

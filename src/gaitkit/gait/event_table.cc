@@ -37,20 +37,23 @@ std::string EventsCsv(const GaitAnalysis& a) {
     const LegGait& g = a.legs[l];
     const ContactEvents& c = g.contacts;
     // (time, touchdown?, how it was timed)
-    auto method = [](const std::vector<bool>& shaped, const std::vector<bool>& refined,
-                     std::size_t i) {
+    auto method = [](const std::vector<bool>& shaped, const std::vector<bool>& bracketed,
+                     const std::vector<bool>& refined, std::size_t i) {
       if (i < shaped.size() && shaped[i]) return "shape_fitted";
+      if (i < bracketed.size() && bracketed[i]) return "height_bracket";
       return i < refined.size() && refined[i] ? "height_refined" : "speed_threshold";
     };
     std::vector<std::tuple<double, bool, const char*>> events;
     for (std::size_t i = 0; i < c.touchdown_s.size(); ++i) {
       if (i < g.touchdown_observed.size() && !g.touchdown_observed[i]) continue;
-      events.emplace_back(c.touchdown_s[i], true,
-                          method(c.touchdown_shaped, c.touchdown_refined, i));
+      events.emplace_back(
+          c.touchdown_s[i], true,
+          method(c.touchdown_shaped, c.touchdown_bracketed, c.touchdown_refined, i));
     }
     for (std::size_t i = 0; i < c.liftoff_s.size(); ++i) {
       if (i < g.liftoff_observed.size() && !g.liftoff_observed[i]) continue;
-      events.emplace_back(c.liftoff_s[i], false, method(c.liftoff_shaped, c.liftoff_refined, i));
+      events.emplace_back(c.liftoff_s[i], false,
+                          method(c.liftoff_shaped, c.liftoff_bracketed, c.liftoff_refined, i));
     }
     std::sort(events.begin(), events.end());
     for (const auto& [t, touchdown, how] : events) {

@@ -6,8 +6,10 @@
 // events.csv lists every touchdown and lift-off of every measured foot, partial strides
 // included, in time order per leg: its sub-frame time, how it was timed ("shape_fitted": from
 // the trial's own touchdown or lift-off shape, event_shape_fit.h; "height_refined": where
-// √height leaves or rejoins the stance level, contact_detection.h; "speed_threshold": where
-// the speed crosses its threshold), and the whole stride it opens or closes inside
+// √height leaves or rejoins the stance level, contact_detection.h; "height_bracket": the
+// midpoint of the last frame on the stance level and the first clear of it, where nothing
+// else timed it, within half a frame; "speed_threshold": where the speed crosses its
+// threshold), and the whole stride it opens or closes inside
 // (`stride`, the leg's stride index; empty for an event of a partial stride), with that
 // stride's status ("ok" or why it is kept out). Events where the foot was not seen (a gap the
 // fit bridged) are not listed: a guessed foot makes no events.

@@ -20,6 +20,8 @@ struct Phase {
   bool begins_with_event = false, ends_with_event = false;
   // The event that ends the phase was timed by the speed threshold alone (not refined).
   bool ends_by_threshold = false;
+  // ...or only bracketed by two frames (their midpoint: within half a frame).
+  bool ends_bracketed = false;
   bool footprint_valid = false;
   Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();
 };
@@ -108,6 +110,8 @@ std::vector<Phase> Phases(const std::vector<double>& time_s, const ContactEvents
       std::size_t& i = p.stance ? liftoff : touchdown;
       p.t_end = i < events.size() ? events[i] : 0.5 * (time_s[end - 1] + time_s[end]);
       p.ends_by_threshold = i < refined.size() && !refined[i];
+      const std::vector<bool>& bracketed = p.stance ? c.liftoff_bracketed : c.touchdown_bracketed;
+      p.ends_bracketed = i < bracketed.size() && bracketed[i];
       ++i;
       p.ends_with_event = true;
     }
@@ -361,6 +365,9 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
       s.touchdown_by_threshold = before.ends_by_threshold;
       s.liftoff_by_threshold = a.ends_by_threshold;
       s.next_touchdown_by_threshold = ph[i + 1].ends_by_threshold;
+      s.touchdown_bracketed = before.ends_bracketed;
+      s.liftoff_bracketed = a.ends_bracketed;
+      s.next_touchdown_bracketed = ph[i + 1].ends_bracketed;
       out->strides.push_back(s);
     }
   }
@@ -498,22 +505,25 @@ void CheckFloorAgainstFeet(const GaitInput& input, const GaitOptions& options, G
 }
 
 // A stride whose touchdowns only the speed threshold timed (each can be about a frame off:
-// stress_02's came 32 ms late at 30 fps, more next to frames where the foot was not seen) is
-// named when those frames could move its duration by more than `flag_fraction` (issue 12: no
-// stride off by over 5 % without a warning). At 30 fps one such touchdown is 9 % of a dove's
-// 0.36 s stride; at 60 fps 4.6 %, not named. The duty factor's share is said in the same
-// warning.
+// stress_02's came 32 ms late at 30 fps, more next to frames where the foot was not seen), or
+// only two frames bracketed (half a frame either way), is named when those frames could move
+// its duration by more than `flag_fraction` (issue 12: no stride off by over 5 % without a
+// warning). At 30 fps one threshold touchdown is 9 % of a dove's 0.36 s stride, two
+// bracketed ones as much; at 60 fps 4.6 %, not named. The duty factor's share is said in the
+// same warning.
 void EventTimingWarnings(const GaitInput& input, const Clip& clip,
                          const PlausibilityOptions& options, GaitAnalysis* out) {
   const double dt = clip.dt();
   for (const Stride& s : out->strides) {
     const std::vector<bool>& seen = input.legs[s.leg].observed;
-    auto frames = [&](bool by_threshold, double t) {
-      return by_threshold ? clip.ThresholdEventFrames(seen, t) : 0;
+    // How far, in frames, each event may be off.
+    auto frames = [&](bool by_threshold, bool bracketed, double t) {
+      return by_threshold ? clip.ThresholdEventFrames(seen, t) : bracketed ? 0.5 : 0.0;
     };
-    const int touchdown = frames(s.touchdown_by_threshold, s.touchdown_s);
-    const int liftoff = frames(s.liftoff_by_threshold, s.liftoff_s);
-    const int next = frames(s.next_touchdown_by_threshold, s.next_touchdown_s);
+    const double touchdown = frames(s.touchdown_by_threshold, s.touchdown_bracketed, s.touchdown_s);
+    const double liftoff = frames(s.liftoff_by_threshold, s.liftoff_bracketed, s.liftoff_s);
+    const double next =
+        frames(s.next_touchdown_by_threshold, s.next_touchdown_bracketed, s.next_touchdown_s);
     const double duration_share = (touchdown + next) * dt / s.duration_s;
     const double duty_shift = (touchdown + liftoff) * dt / s.duration_s;
     if (!(duration_share > options.flag_fraction)) continue;
@@ -521,20 +531,23 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
     w.precision(3);
     w << "stride " << s.index << " of leg '" << out->legs[s.leg].name << "': ";
     std::vector<std::string> which;
-    auto name = [&](int n, const char* event) {
+    auto name = [&](double n, bool bracketed, const char* event) {
       if (n == 0) return;
-      which.push_back(std::string(event) + (n == 1 ? "" : " (" + std::to_string(n) + " frames)"));
+      std::string how = bracketed ? " (between two frames)" : " (by the speed alone";
+      if (!bracketed) how += n == 1 ? ")" : ", " + std::to_string(static_cast<int>(n)) + " frames)";
+      which.push_back(event + how);
     };
-    name(touchdown, "its touchdown");
-    name(liftoff, "its lift-off");
-    name(next, "the next touchdown");
+    name(touchdown, s.touchdown_bracketed, "its touchdown");
+    name(liftoff, s.liftoff_bracketed, "its lift-off");
+    name(next, s.next_touchdown_bracketed, "the next touchdown");
     for (std::size_t i = 0; i < which.size(); ++i)
       w << (i == 0 ? "" : i + 1 == which.size() ? " and " : ", ") << which[i];
     const bool unseen = std::max({touchdown, liftoff, next}) > 1;
     w << (which.size() == 1 ? " was" : " were")
-      << " timed by the foot's speed alone (its height did not show the moment), which can be "
-      << "about a frame (" << dt * 1e3 << " ms) off"
-      << (unseen ? ", and by the frames beside it where the foot was not seen, as counted" : "")
+      << " timed without the foot's height showing the moment, which puts an event up to half "
+      << "a frame (" << 0.5 * dt * 1e3 << " ms) off between two frames and about a frame ("
+      << dt * 1e3 << " ms) by the speed"
+      << (unseen ? ", more by the frames beside it where the foot was not seen, as counted" : "")
       << ": its duration (" << s.duration_s << " s), frequency and velocity may be off by up to "
       << std::lround(100 * duration_share) << " %";
     if (touchdown + liftoff > 0) w << ", its duty factor by up to " << duty_shift;

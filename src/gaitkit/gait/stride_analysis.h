@@ -38,9 +38,9 @@
 #include <vector>
 
 #include "gaitkit/gait/contact_detection.h"
-#include "gaitkit/util/units.h"
 #include "gaitkit/gait/floor_line.h"
 #include "gaitkit/gait/stride_plausibility.h"
+#include "gaitkit/util/units.h"
 
 namespace gaitkit {
 
@@ -79,7 +79,6 @@ struct GaitOptions {
   void Check() const;
 };
 
-
 struct Stride {
   int leg = 0;
   int index = 0;  // 0, 1, ... within the leg
@@ -94,6 +93,8 @@ struct Stride {
   // difference over two frames), which at a low frame rate is a large share of a stride.
   bool touchdown_by_threshold = false, liftoff_by_threshold = false;
   bool next_touchdown_by_threshold = false;
+  // ...and which only two frames bracketed (within half a frame: ContactEvents).
+  bool touchdown_bracketed = false, liftoff_bracketed = false, next_touchdown_bracketed = false;
   // The longest stretch of its swing in which the foot was not seen (the fit's prior drew it
   // there): a stance hidden in it would make this stride two (CheckStrides).
   double longest_unseen_swing_s = 0;
@@ -143,9 +144,9 @@ struct GaitAnalysis {
   // bird came into view) can be tens of mm off and do not time the body.
   std::vector<Eigen::Vector2d> hip_m;
   std::vector<bool> hip_observed;
-  std::vector<Stride> strides;         // whole strides used in the means, by leg then time
-  std::vector<Stride> kept_out;        // whole strides refused or outliers, with their status
-  std::vector<Step> steps;             // in time order
+  std::vector<Stride> strides;   // whole strides used in the means, by leg then time
+  std::vector<Stride> kept_out;  // whole strides refused or outliers, with their status
+  std::vector<Step> steps;       // in time order
   GaitSummary summary;
   std::vector<std::string> warnings;  // fewer than 2 strides, a foot that never lands, ...
   int dropped_strides = 0;            // partial or unobserved (kept_out not counted)
