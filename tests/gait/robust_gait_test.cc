@@ -337,7 +337,7 @@ TEST(RobustGaitTest, UnobservedFootMakesNoEvents) {
   EXPECT_TRUE(a.steps.empty());
   EXPECT_THAT(a.legs[1].status, HasSubstr("no events are taken from it"));
   EXPECT_GE(a.strides.size(), 2u);
-  EXPECT_EQ(EventsCsv(a).find("right,"), std::string::npos);
+  EXPECT_EQ(EventsCsv(a, in.time_s).find("right,"), std::string::npos);
 }
 
 // Issue 12 (unseen seed-21 stress_01): a far foot hidden behind an occluder through a whole
@@ -382,7 +382,7 @@ TEST(RobustGaitTest, StrideAcrossAHiddenStanceIsKeptOut) {
   EXPECT_NEAR(a.summary.stride_length_m.mean, w.stride_m, 0.002);
   EXPECT_NEAR(a.summary.stride_duration_s.mean, w.period_s, 0.005);
   // The reason holds commas: events.csv quotes it (strides.csv is written the same way).
-  EXPECT_THAT(EventsCsv(a), HasSubstr(",\"refused: the other foot touched down 2 times"));
+  EXPECT_THAT(EventsCsv(a, in.time_s), HasSubstr(",\"refused: the other foot touched down 2 times"));
 
   // With two strides in the trial (as in that scene) there is no robust centre to make the
   // double one an outlier: only the alternation refuses it.
@@ -420,18 +420,19 @@ TEST(RobustGaitTest, StrideAcrossAHiddenStanceIsKeptOut) {
 }
 
 // events.csv lists every event of every foot, partial strides included, in time order per
-// leg; steps.csv every step. The hand-built walk at 60 fps over 1.5 s: leg 0 touches down at
+// leg, with its nearest frame; steps.csv every step. The hand-built walk at 60 fps over 1.5 s: leg 0 touches down at
 // 0.0637 + 0.44 n and lifts off 0.286 s later; each row's time within 3 ms of that.
 TEST(RobustGaitTest, EventsAndStepsTables) {
   test::WalkSpec w;
   const GaitInput in = test::BuildWalk(w);
   const GaitAnalysis a = AnalyseGait(in, GaitOptions{});
-  const std::string events = EventsCsv(a);
+  const std::string events = EventsCsv(a, in.time_s);
   EXPECT_EQ(events.rfind(kEventsCsvHeader, 0), 0u);
   std::size_t rows = 0;
   for (const LegGait& g : a.legs) rows += g.contacts.touchdown_s.size() + g.contacts.liftoff_s.size();
   EXPECT_EQ(static_cast<std::size_t>(std::count(events.begin(), events.end(), '\n')), rows + 1);
-  EXPECT_THAT(events, HasSubstr("left,touchdown,0.50"));  // 0.0637 + 0.44 = 0.5037
+  // 0.0637 + 0.44 = 0.5037 s, frame 30.2: its nearest frame 30.
+  EXPECT_THAT(events, ::testing::ContainsRegex("left,touchdown,0\\.50[0-9]+,30,"));
   // Refined events: by √h or by the trial's shape (which one depends on the F test).
   EXPECT_THAT(events, ::testing::AnyOf(HasSubstr(",height_refined,"), HasSubstr(",shape_fitted,")));
   EXPECT_THAT(events, HasSubstr(",partial"));

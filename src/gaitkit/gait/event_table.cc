@@ -31,8 +31,14 @@ const Stride* StrideAt(const GaitAnalysis& a, int leg, double t, bool touchdown)
 
 }  // namespace
 
-std::string EventsCsv(const GaitAnalysis& a) {
+std::string EventsCsv(const GaitAnalysis& a, const std::vector<double>& time_s) {
   CsvWriter csv(kEventsCsvHeader);
+  const int n = static_cast<int>(time_s.size());
+  const double dt = n > 1 ? (time_s.back() - time_s.front()) / (n - 1) : 1;
+  auto nearest_frame = [&](double t) {
+    return n == 0 ? 0 : static_cast<int>(std::clamp(std::lround((t - time_s.front()) / dt), 0L,
+                                                    static_cast<long>(n - 1)));
+  };
   for (std::size_t l = 0; l < a.legs.size(); ++l) {
     const LegGait& g = a.legs[l];
     const ContactEvents& c = g.contacts;
@@ -59,7 +65,7 @@ std::string EventsCsv(const GaitAnalysis& a) {
     for (const auto& [t, touchdown, how] : events) {
       const Stride* s = StrideAt(a, static_cast<int>(l), t, touchdown);
       csv.Text(g.name).Text(touchdown ? "touchdown" : "liftoff").Fixed(t, 5);
-      csv.Text(how);
+      csv.Int(nearest_frame(t)).Text(how);
       s ? csv.Int(s->index) : csv.Empty();
       csv.Quoted(s ? s->status : "partial").EndRow();  // a reason may hold commas
     }

@@ -35,7 +35,7 @@ void WriteStrides(const TrialResults& r, StagedFolder& folder, const std::string
   folder.WriteFile(name, StridesCsv(*r.gait));
 }
 void WriteEvents(const TrialResults& r, StagedFolder& folder, const std::string& name) {
-  folder.WriteFile(name, EventsCsv(*r.gait));
+  folder.WriteFile(name, EventsCsv(*r.gait, r.fit->time_s));
 }
 void WriteSteps(const TrialResults& r, StagedFolder& folder, const std::string& name) {
   folder.WriteFile(name, StepsCsv(*r.gait));
