@@ -96,7 +96,7 @@ TEST(ContactDetectionTest, BridgedFramesDoNotTimeAnEvent) {
   ASSERT_EQ(a.contact, b.contact);
   EXPECT_EQ(a.liftoff_s, b.liftoff_s);
   EXPECT_EQ(a.touchdown_s, b.touchdown_s);
-  EXPECT_FALSE(a.liftoff_refined[0]);
+  EXPECT_EQ(a.liftoff_timing[0], EventTiming::kSpeedThreshold);
   for (int i = 1; i < 3; ++i) EXPECT_NEAR(a.liftoff_s[i], i + 0.6, 0.5e-3);
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(a.touchdown_s[i], i + 1.0, 0.5e-3);
   // The same two paths with every frame counted as seen: the bridged frames then do move the
@@ -150,10 +150,10 @@ TEST(ContactDetectionTest, EventBetweenTwoSeenFramesIsTheirMidpoint) {
   const double half_frame = 0.5 / fps;
   for (std::size_t i = 0; i < 5; ++i) {
     SCOPED_TRACE("event " + std::to_string(i));
-    EXPECT_TRUE(e.touchdown_bracketed[i]);
+    EXPECT_EQ(e.touchdown_timing[i], EventTiming::kHeightBracket);
     EXPECT_LE(std::abs(e.touchdown_s[i] - (start + i * period)), half_frame);
     if (i == 4) break;
-    EXPECT_TRUE(e.liftoff_bracketed[i]);
+    EXPECT_EQ(e.liftoff_timing[i], EventTiming::kHeightBracket);
     EXPECT_LE(std::abs(e.liftoff_s[i] - (start + i * period + stance)), half_frame);
   }
 }

@@ -24,14 +24,14 @@ namespace {
 // threshold's time.
 struct RefinedEvent {
   double t = 0;
-  bool bracketed = false;  // only known to lie between two frames: their midpoint
+  EventTiming timing = EventTiming::kSpeedThreshold;
 };
 
 RefinedEvent RefineEvent(const std::vector<double>& time_s,
                          const std::vector<Eigen::Vector2d>& foot_m,
                          const std::vector<bool>& contact, const std::vector<bool>& observed, int k,
                          const ContactOptions& options, double coarse_t) {
-  const RefinedEvent coarse{coarse_t, false};
+  const RefinedEvent coarse{coarse_t, EventTiming::kSpeedThreshold};
   const int n = static_cast<int>(time_s.size());
   auto seen = [&](int j) { return observed.empty() || observed[j]; };
   const bool touchdown = contact[k];
@@ -77,7 +77,7 @@ RefinedEvent RefineEvent(const std::vector<double>& time_s,
     const int jb = std::clamp(j0 - step, 0, n - 1);
     const double lo = std::min(time_s[jb], time_s[j1]) - (touchdown ? 0 : 0.5 * frame_s);
     const double hi = std::max(time_s[jb], time_s[j1]) + (touchdown ? 0.5 * frame_s : 0);
-    return t < lo || t > hi ? coarse : RefinedEvent{t, false};
+    return t < lo || t > hi ? coarse : RefinedEvent{t, EventTiming::kHeightRefined};
   }
   // j0 on the level (issue 12, 30 fps): the event lies between j0 and j1, or, where the foot
   // still rose under the gate at j0, just beyond j0. The √h line through j1 and j2 is kept
@@ -88,7 +88,7 @@ RefinedEvent RefineEvent(const std::vector<double>& time_s,
   // (1.2 frames) past a j0 on the level, with j0 1.7 mm up by the line (seed-21 stress_03).
   // There, and where no line can be drawn (j2 not seen: a smeared swing at 30 fps; or not
   // above j1, the swing's apex within a frame), the event is the midpoint of j0 and j1,
-  // within half a frame of the truth when j0 stood on the floor (`bracketed`). (Clamping the
+  // within half a frame of the truth when j0 stood on the floor (kHeightBracket). (Clamping the
   // line's zero to the nearer frame instead put a 30 fps linear-descent touchdown 21 ms off,
   // swing_profile_test.) The speed threshold's time is no better there: its central
   // difference reaches into the swing frame, and at 30 fps it put lift-offs 17-27 ms early
@@ -97,21 +97,36 @@ RefinedEvent RefineEvent(const std::vector<double>& time_s,
   // stress_00: 0.26-0.45 mm for three frames of stance): the threshold's time stands.
   const double t_lo = std::min(time_s[j0], time_s[j1]), t_hi = std::max(time_s[j0], time_s[j1]);
   const double h1 = foot_m[j1].y() - level;
-  const RefinedEvent midpoint{0.5 * (t_lo + t_hi), true};
+  const RefinedEvent midpoint{0.5 * (t_lo + t_hi), EventTiming::kHeightBracket};
   if (j2 < 0 || j2 >= n || !seen(j2)) return midpoint;
   const double h2 = foot_m[j2].y() - level;
   if (!(h2 > h1)) return h1 >= options.height_on_m ? midpoint : coarse;
   const double r1 = std::sqrt(h1), r2 = std::sqrt(h2);
   const double t = time_s[j1] - r1 * (time_s[j2] - time_s[j1]) / (r2 - r1);
-  if (t >= t_lo && t <= t_hi) return {t, false};
+  const RefinedEvent by_line{t, EventTiming::kHeightRefined};
+  if (t >= t_lo && t <= t_hi) return by_line;
   const bool past_j0 = touchdown ? t > t_hi : t < t_lo;
   const int jb = std::clamp(j0 - step, 0, n - 1);
   const bool before_jb = touchdown ? t <= time_s[jb] : t >= time_s[jb];
   const double r0 = r1 + (r2 - r1) * (time_s[j0] - time_s[j1]) / (time_s[j2] - time_s[j1]);
-  return past_j0 && before_jb && r0 > 0 && r0 * r0 <= gate ? RefinedEvent{t, false} : midpoint;
+  return past_j0 && before_jb && r0 > 0 && r0 * r0 <= gate ? by_line : midpoint;
 }
 
 }  // namespace
+
+const char* EventTimingName(EventTiming timing) {
+  switch (timing) {
+    case EventTiming::kSpeedThreshold:
+      return "speed_threshold";
+    case EventTiming::kHeightBracket:
+      return "height_bracket";
+    case EventTiming::kHeightRefined:
+      return "height_refined";
+    case EventTiming::kShapeFitted:
+      break;
+  }
+  return "shape_fitted";
+}
 
 void ContactOptions::Check() const {
   gaitkit::Check(height_on_m > 0 && height_off_m >= height_on_m && speed_on_m_s > 0 &&
@@ -129,8 +144,7 @@ namespace {
 struct FootContacts {
   ContactEvents events;
   std::vector<ContactChange> changes;
-  std::vector<double> coarse_s;
-  std::vector<bool> bracketed;  // per change: RefinedEvent::bracketed
+  std::vector<EventTiming> timing;  // per change: how its fallback time was found
   double excursion_m = 0;
 };
 
@@ -203,7 +217,6 @@ FootContacts ThresholdContacts(const std::vector<double>& time_s,
   // Events between frames: where the speed crosses its threshold (on for a touchdown, off for
   // a lift-off), linearly interpolated between the two frames around the change...
   std::vector<ContactChange>& changes = foot.changes;
-  std::vector<double>& coarse_s = foot.coarse_s;
   for (int k = 1; k < n; ++k) {
     if (out.contact[k] == out.contact[k - 1]) continue;
     const double threshold = out.contact[k] ? used.speed_on_m_s : used.speed_off_m_s;
@@ -211,12 +224,11 @@ FootContacts ThresholdContacts(const std::vector<double>& time_s,
     double w = 0.5;
     if (std::abs(v1 - v0) > 1e-12) w = std::clamp((threshold - v0) / (v1 - v0), 0.0, 1.0);
     const double coarse = time_s[k - 1] + w * (time_s[k] - time_s[k - 1]);
-    coarse_s.push_back(coarse);
     const RefinedEvent refined =
         options.refine_events ? RefineEvent(time_s, foot_m, out.contact, observed, k, used, coarse)
-                              : RefinedEvent{coarse, false};
+                              : RefinedEvent{coarse, EventTiming::kSpeedThreshold};
     changes.push_back({k, static_cast<bool>(out.contact[k]), refined.t});
-    foot.bracketed.push_back(refined.bracketed);
+    foot.timing.push_back(refined.timing);
   }
   foot.excursion_m = excursion_m;
   return foot;
@@ -262,12 +274,9 @@ std::vector<ContactEvents> DetectContactsOfFeet(
     for (std::size_t i = 0; i < changes.size(); ++i) {
       const bool by_shape = !shaped[f].refined.empty() && shaped[f].refined[i];
       const double t = by_shape ? shaped[f].time_s[i] : changes[i].fallback_s;
-      const bool refined = by_shape || t != feet[f].coarse_s[i];
       (changes[i].touchdown ? ev.touchdown_s : ev.liftoff_s).push_back(t);
-      (changes[i].touchdown ? ev.touchdown_refined : ev.liftoff_refined).push_back(refined);
-      (changes[i].touchdown ? ev.touchdown_shaped : ev.liftoff_shaped).push_back(by_shape);
-      (changes[i].touchdown ? ev.touchdown_bracketed : ev.liftoff_bracketed)
-          .push_back(!by_shape && feet[f].bracketed[i]);
+      (changes[i].touchdown ? ev.touchdown_timing : ev.liftoff_timing)
+          .push_back(by_shape ? EventTiming::kShapeFitted : feet[f].timing[i]);
     }
     out.push_back(std::move(ev));
   }

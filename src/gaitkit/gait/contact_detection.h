@@ -46,6 +46,22 @@ struct ContactOptions {
   void Check() const;
 };
 
+// How an event was timed, from what says least of the moment to what says most.
+enum class EventTiming {
+  // Where the speed crosses its threshold (the height could not refine it: too short a stance,
+  // a result outside the frames around the change): about a frame.
+  kSpeedThreshold,
+  // The midpoint of the last frame on the stance level and the first clear of it, where
+  // nothing else timed it: within half a frame.
+  kHeightBracket,
+  kHeightRefined,  // √height extrapolated to the stance level
+  kShapeFitted,    // the trial's own touchdown or lift-off shape (event_shape_fit.h)
+};
+
+// events.csv's name for it: "speed_threshold", "height_bracket", "height_refined" or
+// "shape_fitted".
+const char* EventTimingName(EventTiming timing);
+
 struct ContactEvents {
   double floor_y_m = 0;
   // The thresholds used on this trial (after scaling) and the repairs made.
@@ -54,15 +70,8 @@ struct ContactEvents {
   std::vector<bool> contact;        // per frame
   std::vector<double> touchdown_s;  // sub-frame times
   std::vector<double> liftoff_s;
-  // How each event was timed: true where the height refinement placed it, false where the
-  // speed threshold's crossing stands (the refinement had too short a stance or its result
-  // fell outside the frames around the change).
-  std::vector<bool> touchdown_refined, liftoff_refined;
-  // Of those, the ones the trial's event shape timed (the rest: √h, or the threshold).
-  std::vector<bool> touchdown_shaped, liftoff_shaped;
-  // Of the others, the ones the height only bracketed (the last frame on the stance level and
-  // the first clear of it, nothing to interpolate by): their midpoint, within half a frame.
-  std::vector<bool> touchdown_bracketed, liftoff_bracketed;
+  // How each event was timed (EventTiming).
+  std::vector<EventTiming> touchdown_timing, liftoff_timing;
 };
 
 // `time_s` evenly spaced; `foot_m` the foot point per frame; `observed` per frame whether the

@@ -36,36 +36,28 @@ std::string EventsCsv(const GaitAnalysis& a, const std::vector<double>& time_s) 
   const int n = static_cast<int>(time_s.size());
   const double dt = n > 1 ? (time_s.back() - time_s.front()) / (n - 1) : 1;
   auto nearest_frame = [&](double t) {
-    return n == 0 ? 0 : static_cast<int>(std::clamp(std::lround((t - time_s.front()) / dt), 0L,
-                                                    static_cast<long>(n - 1)));
+    return n == 0 ? 0
+                  : static_cast<int>(std::clamp(std::lround((t - time_s.front()) / dt), 0L,
+                                                static_cast<long>(n - 1)));
   };
   for (std::size_t l = 0; l < a.legs.size(); ++l) {
     const LegGait& g = a.legs[l];
     const ContactEvents& c = g.contacts;
     // (time, touchdown?, how it was timed)
-    auto method = [](const std::vector<bool>& shaped, const std::vector<bool>& bracketed,
-                     const std::vector<bool>& refined, std::size_t i) {
-      if (i < shaped.size() && shaped[i]) return "shape_fitted";
-      if (i < bracketed.size() && bracketed[i]) return "height_bracket";
-      return i < refined.size() && refined[i] ? "height_refined" : "speed_threshold";
-    };
-    std::vector<std::tuple<double, bool, const char*>> events;
+    std::vector<std::tuple<double, bool, EventTiming>> events;
     for (std::size_t i = 0; i < c.touchdown_s.size(); ++i) {
       if (i < g.touchdown_observed.size() && !g.touchdown_observed[i]) continue;
-      events.emplace_back(
-          c.touchdown_s[i], true,
-          method(c.touchdown_shaped, c.touchdown_bracketed, c.touchdown_refined, i));
+      events.emplace_back(c.touchdown_s[i], true, c.touchdown_timing[i]);
     }
     for (std::size_t i = 0; i < c.liftoff_s.size(); ++i) {
       if (i < g.liftoff_observed.size() && !g.liftoff_observed[i]) continue;
-      events.emplace_back(c.liftoff_s[i], false,
-                          method(c.liftoff_shaped, c.liftoff_bracketed, c.liftoff_refined, i));
+      events.emplace_back(c.liftoff_s[i], false, c.liftoff_timing[i]);
     }
     std::sort(events.begin(), events.end());
     for (const auto& [t, touchdown, how] : events) {
       const Stride* s = StrideAt(a, static_cast<int>(l), t, touchdown);
       csv.Text(g.name).Text(touchdown ? "touchdown" : "liftoff").Fixed(t, 5);
-      csv.Int(nearest_frame(t)).Text(how);
+      csv.Int(nearest_frame(t)).Text(EventTimingName(how));
       s ? csv.Int(s->index) : csv.Empty();
       csv.Quoted(s ? s->status : "partial").EndRow();  // a reason may hold commas
     }

@@ -18,10 +18,8 @@ struct Phase {
   int k_begin = 0, k_end = 0;  // frames [k_begin, k_end)
   double t_begin = 0, t_end = 0;
   bool begins_with_event = false, ends_with_event = false;
-  // The event that ends the phase was timed by the speed threshold alone (not refined).
-  bool ends_by_threshold = false;
-  // ...or only bracketed by two frames (their midpoint: within half a frame).
-  bool ends_bracketed = false;
+  // How the event that ends the phase was timed.
+  EventTiming end_timing = EventTiming::kHeightRefined;
   bool footprint_valid = false;
   Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();
 };
@@ -106,12 +104,10 @@ std::vector<Phase> Phases(const std::vector<double>& time_s, const ContactEvents
       // The next phase starts with an event: a lift-off after a stance, a touchdown after a
       // swing (DetectContacts lists them in the order the transitions occur).
       const std::vector<double>& events = p.stance ? c.liftoff_s : c.touchdown_s;
-      const std::vector<bool>& refined = p.stance ? c.liftoff_refined : c.touchdown_refined;
+      const std::vector<EventTiming>& timing = p.stance ? c.liftoff_timing : c.touchdown_timing;
       std::size_t& i = p.stance ? liftoff : touchdown;
       p.t_end = i < events.size() ? events[i] : 0.5 * (time_s[end - 1] + time_s[end]);
-      p.ends_by_threshold = i < refined.size() && !refined[i];
-      const std::vector<bool>& bracketed = p.stance ? c.liftoff_bracketed : c.touchdown_bracketed;
-      p.ends_bracketed = i < bracketed.size() && bracketed[i];
+      if (i < timing.size()) p.end_timing = timing[i];
       ++i;
       p.ends_with_event = true;
     }
@@ -362,12 +358,9 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
                                  s.duration_s
                            : kNaN;
       s.double_support_fraction = DoubleSupportFraction(input, phases, clip, margin, s);
-      s.touchdown_by_threshold = before.ends_by_threshold;
-      s.liftoff_by_threshold = a.ends_by_threshold;
-      s.next_touchdown_by_threshold = ph[i + 1].ends_by_threshold;
-      s.touchdown_bracketed = before.ends_bracketed;
-      s.liftoff_bracketed = a.ends_bracketed;
-      s.next_touchdown_bracketed = ph[i + 1].ends_bracketed;
+      s.touchdown_timing = before.end_timing;
+      s.liftoff_timing = a.end_timing;
+      s.next_touchdown_timing = ph[i + 1].end_timing;
       out->strides.push_back(s);
     }
   }
@@ -517,13 +510,14 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
   for (const Stride& s : out->strides) {
     const std::vector<bool>& seen = input.legs[s.leg].observed;
     // How far, in frames, each event may be off.
-    auto frames = [&](bool by_threshold, bool bracketed, double t) {
-      return by_threshold ? clip.ThresholdEventFrames(seen, t) : bracketed ? 0.5 : 0.0;
+    auto frames = [&](EventTiming timing, double t) {
+      return timing == EventTiming::kSpeedThreshold  ? clip.ThresholdEventFrames(seen, t)
+             : timing == EventTiming::kHeightBracket ? 0.5
+                                                     : 0.0;
     };
-    const double touchdown = frames(s.touchdown_by_threshold, s.touchdown_bracketed, s.touchdown_s);
-    const double liftoff = frames(s.liftoff_by_threshold, s.liftoff_bracketed, s.liftoff_s);
-    const double next =
-        frames(s.next_touchdown_by_threshold, s.next_touchdown_bracketed, s.next_touchdown_s);
+    const double touchdown = frames(s.touchdown_timing, s.touchdown_s);
+    const double liftoff = frames(s.liftoff_timing, s.liftoff_s);
+    const double next = frames(s.next_touchdown_timing, s.next_touchdown_s);
     const double duration_share = (touchdown + next) * dt / s.duration_s;
     const double duty_shift = (touchdown + liftoff) * dt / s.duration_s;
     if (!(duration_share > options.flag_fraction)) continue;
@@ -531,24 +525,30 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
     w.precision(3);
     w << "stride " << s.index << " of leg '" << out->legs[s.leg].name << "': ";
     std::vector<std::string> which;
-    auto name = [&](double n, bool bracketed, const char* event) {
+    bool by_speed = false, bracketed = false;
+    auto name = [&](double n, EventTiming timing, const char* event) {
       if (n == 0) return;
-      std::string how = bracketed ? " (between two frames)" : " (by the speed alone";
-      if (!bracketed) how += n == 1 ? ")" : ", " + std::to_string(static_cast<int>(n)) + " frames)";
+      const bool bracket = timing == EventTiming::kHeightBracket;
+      (bracket ? bracketed : by_speed) = true;
+      std::string how = bracket ? " (between two frames)" : " (by the speed alone";
+      if (!bracket) how += n == 1 ? ")" : ", " + std::to_string(static_cast<int>(n)) + " frames)";
       which.push_back(event + how);
     };
-    name(touchdown, s.touchdown_bracketed, "its touchdown");
-    name(liftoff, s.liftoff_bracketed, "its lift-off");
-    name(next, s.next_touchdown_bracketed, "the next touchdown");
+    name(touchdown, s.touchdown_timing, "its touchdown");
+    name(liftoff, s.liftoff_timing, "its lift-off");
+    name(next, s.next_touchdown_timing, "the next touchdown");
     for (std::size_t i = 0; i < which.size(); ++i)
       w << (i == 0 ? "" : i + 1 == which.size() ? " and " : ", ") << which[i];
     const bool unseen = std::max({touchdown, liftoff, next}) > 1;
     w << (which.size() == 1 ? " was" : " were")
-      << " timed without the foot's height showing the moment, which puts an event up to half "
-      << "a frame (" << 0.5 * dt * 1e3 << " ms) off between two frames and about a frame ("
-      << dt * 1e3 << " ms) by the speed"
-      << (unseen ? ", more by the frames beside it where the foot was not seen, as counted" : "")
-      << ": its duration (" << s.duration_s << " s), frequency and velocity may be off by up to "
+      << " timed without the foot's height showing the moment (";
+    if (bracketed)
+      w << "between two frames an event can be up to half a frame, " << 0.5 * dt * 1e3 << " ms, off"
+        << (by_speed ? "; " : "");
+    if (by_speed)
+      w << "by the speed alone about a frame, " << dt * 1e3 << " ms"
+        << (unseen ? ", more by the frames beside it where the foot was not seen, as counted" : "");
+    w << "): its duration (" << s.duration_s << " s), frequency and velocity may be off by up to "
       << std::lround(100 * duration_share) << " %";
     if (touchdown + liftoff > 0) w << ", its duty factor by up to " << duty_shift;
     w << " (a higher frame rate, or the foot seen around its events, narrows it)";

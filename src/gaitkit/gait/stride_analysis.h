@@ -88,13 +88,12 @@ struct Stride {
   double stance_s = 0, swing_s = 0, duty_factor = 0;
   double double_support_fraction = kNaN;  // NaN: another leg was not observed throughout
   double velocity_m_s = 0;
-  // Which of its events only the speed threshold timed (DetectContacts could not refine them
-  // from the height): such an event can be about a frame off (the speed is a central
-  // difference over two frames), which at a low frame rate is a large share of a stride.
-  bool touchdown_by_threshold = false, liftoff_by_threshold = false;
-  bool next_touchdown_by_threshold = false;
-  // ...and which only two frames bracketed (within half a frame: ContactEvents).
-  bool touchdown_bracketed = false, liftoff_bracketed = false, next_touchdown_bracketed = false;
+  // How its events were timed: one the speed threshold timed can be about a frame off (the
+  // speed is a central difference over two frames), one two frames bracketed half a frame,
+  // which at a low frame rate is a large share of a stride.
+  EventTiming touchdown_timing = EventTiming::kHeightRefined;
+  EventTiming liftoff_timing = EventTiming::kHeightRefined;
+  EventTiming next_touchdown_timing = EventTiming::kHeightRefined;
   // The longest stretch of its swing in which the foot was not seen (the fit's prior drew it
   // there): a stance hidden in it would make this stride two (CheckStrides).
   double longest_unseen_swing_s = 0;
