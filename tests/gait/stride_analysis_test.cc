@@ -155,11 +155,19 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   // frames 1 and 2): 4.5 × 33.3 ms of the stride's measured 0.477 s. The lift-off at 0.35 s
   // (frame 10.5) lies between seen frames 10 (on the level) and 11 (in the air; 12, beyond it,
   // unseen): their midpoint, half a frame.
+  // The other foot's stride, its touchdowns now timed by √h through two frames each (the
+  // shape shared by fewer windows is not tested), is named too: half a frame each, 2 × 16.7
+  // ms of its 0.445 s.
   for (int k = 12; k <= 14; ++k) input.legs[0].observed[k] = false;
   const GaitAnalysis gap = AnalyseGait(input, GaitOptions{});
   ASSERT_EQ(gap.strides.size(), 2u);
   const std::vector<std::string> counted = timing(gap);
-  ASSERT_EQ(counted.size(), 1u) << ::testing::PrintToString(gap.warnings);
+  ASSERT_EQ(counted.size(), 2u) << ::testing::PrintToString(gap.warnings);
+  EXPECT_THAT(counted[1], ::testing::HasSubstr("stride 0 of leg '" + gap.legs[1].name +
+                                               "': its touchdown (by √height over two frames)"));
+  EXPECT_THAT(counted[1], ::testing::HasSubstr("by √height through two, an event can be half a "
+                                               "frame, 16.7 ms, off"));
+  EXPECT_THAT(counted[1], ::testing::HasSubstr("up to 7 %"));
   EXPECT_THAT(counted[0], ::testing::HasSubstr("its touchdown (between two frames), its lift-off "
                                                "(between two frames) and the next touchdown (by "
                                                "the speed alone, 4 frames) were"));
@@ -262,6 +270,35 @@ TEST(StrideAnalysisTest, UnobservedEventsDropStrides) {
       EXPECT_TRUE(std::isnan(s.double_support_fraction));
     }
   }
+}
+
+// A foot first seen in the frame before its touchdown: a single frame cannot tell a landing
+// from the fit's start-up, which draws a foot found already planted as still coming down
+// (stress robot_05: 0.57 mm up, a touchdown 299 ms late). That touchdown starts no stride and
+// no step; two frames seen before it are a swing seen, and the stride stands.
+TEST(StrideAnalysisTest, FootFirstSeenAtItsTouchdownStartsNoStride) {
+  const WalkSpec w;  // the left lands first at 0.0637 s (frame 3.8), from a swing at frame 0
+  GaitInput in = BuildWalk(w);
+  const GaitAnalysis all = AnalyseGait(in, GaitOptions{});
+  ASSERT_EQ(all.legs[0].summary.strides, 3);
+  const auto steps_from = [](const GaitAnalysis& a, double t) {
+    int n = 0;
+    for (const Step& s : a.steps)
+      n += std::abs(s.from_touchdown_s - t) < 1e-3 || std::abs(s.touchdown_s - t) < 1e-3;
+    return n;
+  };
+  const double first_touchdown = all.strides.front().touchdown_s;
+  ASSERT_NEAR(first_touchdown, 0.0637, 2e-3);
+  EXPECT_EQ(steps_from(all, first_touchdown), 1);
+  in.legs[0].observed.assign(in.time_s.size(), true);
+  for (int k = 0; k <= 1; ++k) in.legs[0].observed[k] = false;  // frames 2 and 3 seen
+  EXPECT_EQ(AnalyseGait(in, GaitOptions{}).legs[0].summary.strides, 3);
+  in.legs[0].observed[2] = false;  // frame 3 alone
+  const GaitAnalysis late = AnalyseGait(in, GaitOptions{});
+  EXPECT_EQ(late.legs[0].summary.strides, 2);
+  EXPECT_EQ(late.legs[1].summary.strides, all.legs[1].summary.strides);
+  ASSERT_FALSE(late.legs[0].contacts.touchdown_s.empty());
+  EXPECT_EQ(steps_from(late, late.legs[0].contacts.touchdown_s.front()), 0);
 }
 
 TEST(StrideAnalysisTest, RefusesBadInput) {

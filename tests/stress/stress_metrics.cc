@@ -129,18 +129,23 @@ constexpr Shortfall kShortfalls[] = {
     // leg's frames (4-30 %). robot_03 (30 fps, 7.9 ms) had one stride whose touchdowns came
     // 3.2 frames late, after the foot was unseen for 8 frames; with a lost tag's whole-frame
     // search at most 0.1 s apart (track_video.cc) it has two, frequency -0.56 % (its entry is
-    // gone), duty still 0.059 low. robot_03 and robot_05 (leaving the view behind an occluder)
-    // have few whole strides seen, at the margin: a build's rounding may lose them, so
-    // no_strides is guarded at 1 there. Bounds: 1.5 x the values with the looks.
-    {"robot_01", "near_leg_missed_share", 0.093},  // 0.0615 (0.119 decoded alone)
-    {"robot_01", "bridged_visible_share", 0.35},   // 0.230 (0.295)
-    {"robot_03", "near_leg_missed_share", 0.24},   // 0.143 (0.153 at 0.2 s full searches)
-    {"robot_03", "duty_factor_error", 0.064},      // 0.042 (0.059 before events were bracketed)
-    {"robot_03", "bridged_visible_share", 0.38},   // 0.227 (0.25)
-    {"robot_03", "no_strides", 1},                 // 2 strides (1)
-    {"robot_04", "near_leg_missed_share", 0.033},  // 0.0214 (0.0749)
-    {"robot_05", "near_leg_missed_share", 0.11},   // 0.0688 (0.109)
-    {"robot_05", "bridged_visible_share", 0.084},  // 0.0556 (0.181)
+    // gone), duty still 0.059 low. A tag lost longer than coast_frames was then looked for
+    // near its linked tags in one frame of six, and a tag never seen in the whole frame at
+    // most every 0.1 s: tags decoded cleanly (margin 160-240) went unfound for up to 5 frames
+    // in plain view. Searched every frame (and the whole frame every 1/30 s), the near leg's
+    // tags found rose 85.7 -> 88.4 % on robot_03, 93.1 -> 95.9 % on robot_05, 93.9 -> 94.8
+    // % on robot_01, and robot_04 meets the 98 % (97.9 -> 98.7 %: its entry is gone); robot_03
+    // has three strides, its duty 0.042 -> 0.022 low. robot_03 and robot_05 (leaving the
+    // view behind an occluder) have few whole strides seen, at the margin: a build's rounding
+    // may lose them, so no_strides is guarded at 1 there. Bounds: 1.5 x the values measured.
+    {"robot_01", "near_leg_missed_share", 0.079},  // 0.0523 (0.0615 at one search in six)
+    {"robot_01", "bridged_visible_share", 0.29},   // 0.193 (0.230)
+    {"robot_03", "near_leg_missed_share", 0.18},   // 0.116 (0.143)
+    {"robot_03", "duty_factor_error", 0.034},      // 0.0222 (0.042)
+    {"robot_03", "bridged_visible_share", 0.28},   // 0.182 (0.227)
+    {"robot_03", "no_strides", 1},                 // 3 strides (2)
+    {"robot_05", "near_leg_missed_share", 0.061},  // 0.0406 (0.0688)
+    {"robot_05", "bridged_visible_share", 0.084},  // 0.0556 (0.0556)
     {"robot_05", "no_strides", 1},                 // 1 stride (none decoded alone)
 };
 

@@ -302,7 +302,9 @@ LegScene TwoTagLeg() {
 TEST(TagMarkerTrackerTest, FollowsTagsHidesWhatIsHiddenAndRefindsIt) {
   LegScene s = TwoTagLeg();
   TagMarkerTracker tracker(s.markers, s.chain, s.options);
-  const cv::Size size(480, 320);
+  // Big enough that the window near the femur (the tibia's link reach, ~400 px square) is
+  // under half the frame: it, not the whole frame, is searched for the lost tibia.
+  const cv::Size size(960, 640);
   int frames_windowed = 0;
   for (int f = 0; f < 40; ++f) {
     // Femur tag moving steadily right; tibia tag 60 px below it, hidden in frames 10-24.
@@ -321,20 +323,18 @@ TEST(TagMarkerTrackerTest, FollowsTagsHidesWhatIsHiddenAndRefindsIt) {
     EXPECT_GT(out[0].confidence, 0.9);
     if (!tibia_shown) {
       EXPECT_FALSE(out[1].visible) << "frame " << f;  // hidden: no invented position
-    } else if (f < 25 + s.options.full_frame_interval) {
-      // Back after 15 frames: found at the latest by the next whole-frame search.
-      if (out[1].visible) {
-        EXPECT_LT((out[1].pixel - tibia).norm(), 0.1);
-      }
     } else {
+      // Back after 15 frames (lost longer than coast_frames): found in the first frame it is
+      // in view again, by the search near the femur tag it is linked to, made every frame
+      // (one frame in six used to leave it unfound for up to 5 frames in plain view).
       ASSERT_TRUE(out[1].visible) << "frame " << f;
       EXPECT_LT((out[1].pixel - tibia).norm(), 0.1);
     }
   }
-  // Windows only, except the first frame and a whole-frame search every
-  // full_frame_interval frames while the tibia tag was lost for longer than coast_frames.
-  EXPECT_GE(frames_windowed, 30);
-  EXPECT_GE(tracker.Stats().full_frame_searches, 2);
+  // Windows only (around each tag, and near the femur for the lost tibia), except the first
+  // frame: with the femur followed, the tibia never wants the whole frame.
+  EXPECT_EQ(frames_windowed, 39);
+  EXPECT_EQ(tracker.Stats().full_frame_searches, 1);
 }
 
 TEST(TagMarkerTrackerTest, RefusesAJumpThatBreaksThePrediction) {
@@ -348,13 +348,17 @@ TEST(TagMarkerTrackerTest, RefusesAJumpThatBreaksThePrediction) {
     const Eigen::Vector2d p(100 + 3.0 * f, 150);
     ASSERT_TRUE(tracker.Track(DrawTags(size, {{1, p, 0, 30}}))[0].visible);
   }
+  // Refused while the gate, grown by the fastest acceleration (60 m/s², 16.7 px/frame²) over
+  // the frames it has been lost, is shorter than the jump: 7.5, 41 and 83 px in the first
+  // three frames (the fourth's, 141 px, just reaches it from the prediction, 141 px away).
   const Eigen::Vector2d jumped(265, 150);
-  for (int f = 5; f < 5 + s.options.coast_frames + 1; ++f) {
+  for (int f = 5; f < 8; ++f) {
     EXPECT_FALSE(tracker.Track(DrawTags(size, {{1, jumped, 0, 30}}))[0].visible) << f;
   }
-  // Lost longer than coast_frames, it is searched without a gate and found where it is.
+  // Then the gate covers it (216 px after 4 frames lost) and the whole-frame search (the
+  // window around the prediction would cover over half the frame) finds it where it is.
   bool refound = false;
-  for (int f = 0; f < s.options.full_frame_interval && !refound; ++f) {
+  for (int f = 0; f < s.options.coast_frames + s.options.full_frame_interval && !refound; ++f) {
     const TrackedTag t = tracker.Track(DrawTags(size, {{1, jumped, 0, 30}}))[0];
     refound = t.visible && (t.pixel - jumped).norm() < 0.1;
   }

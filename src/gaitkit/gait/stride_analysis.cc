@@ -299,8 +299,27 @@ double DoubleSupportFraction(const GaitInput& input, const std::vector<std::vect
   return both / s.duration_s;
 }
 
+// The swing that ends in a stride's first touchdown was seen: it began with a lift-off in the
+// clip, or the foot was observed in at least two of its frames, not only in the one next to
+// the touchdown. Before a foot's first sighting the fit's prior extrapolates the leg with
+// nothing to span from, and the fitted foot in the first frame seen stays continuous with that
+// guess, within the markers' sigma. A foot that comes into view already planted then has a
+// "touchdown" where the prior drew it coming down: robot_05's far foot, its tag first decoded
+// 18 frames into a stance, was drawn 0.57 mm up and still moving in that frame (a touchdown
+// 299 ms late, a stride 42 % short, its frequency +27 %). The price: a foot first seen in the
+// air in one frame only loses its first stride (two true ones of 72 stress scenes, both at 30
+// fps). Asking for three frames lost three more (30-50 fps) and still kept robot_02's false
+// one, whose first two frames were drawn 0.7 and 0.17 mm under the floor and 1.6 and 0.6 mm
+// behind the footprint: the outlier test refuses that stride, with a warning.
+bool SwingBeforeSeen(const std::vector<bool>& observed, const Phase& swing) {
+  if (swing.begins_with_event || observed.empty()) return true;
+  int seen = 0;
+  for (int k = swing.k_begin; k < swing.k_end; ++k) seen += observed[k];
+  return seen >= 2;
+}
+
 // Whole strides of every leg: touchdown, lift-off and next touchdown all inside the clip and
-// seen, both footprints seen. Returns the partial or unobserved ones dropped, per leg.
+// seen, both footprints seen, and the swing before the touchdown seen (SwingBeforeSeen). Returns the partial or unobserved ones dropped, per leg.
 std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options,
                               const std::vector<std::vector<Phase>>& phases, const Clip& clip,
                               GaitAnalysis* out) {
@@ -317,8 +336,11 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
         continue;
       }
       const Phase &before = ph[i - 1], &a = ph[i], &b = ph[i + 2];
+      // The swing before the touchdown seen (below). A swing between two stances may show a
+      // single frame: the fit spans the frames it missed from both sides (30 fps smears).
       if (!a.footprint_valid || !b.footprint_valid || !clip.Observed(seen, a.t_begin, margin) ||
-          !clip.Observed(seen, a.t_end, margin) || !clip.Observed(seen, b.t_begin, margin)) {
+          !clip.Observed(seen, a.t_end, margin) || !clip.Observed(seen, b.t_begin, margin) ||
+          !SwingBeforeSeen(seen, before)) {
         ++dropped[l];
         continue;
       }
@@ -378,11 +400,15 @@ void Steps(const GaitInput& input, const GaitOptions& options,
   };
   std::vector<Touchdown> touchdowns;
   for (std::size_t l = 0; l < input.legs.size(); ++l) {
-    for (const Phase& p : phases[l]) {
+    const std::vector<Phase>& ph = phases[l];
+    const std::vector<bool>& seen = input.legs[l].observed;
+    for (std::size_t i = 1; i < ph.size(); ++i) {
+      const Phase& p = ph[i];
       if (!p.stance || !p.begins_with_event) continue;
       touchdowns.push_back({static_cast<int>(l), p.t_begin,
-                            p.footprint_valid && clip.Observed(input.legs[l].observed, p.t_begin,
-                                                               options.event_margin_frames),
+                            p.footprint_valid &&
+                                clip.Observed(seen, p.t_begin, options.event_margin_frames) &&
+                                SwingBeforeSeen(seen, ph[i - 1]),
                             p.footprint_m.x()});
     }
   }
@@ -499,11 +525,15 @@ void CheckFloorAgainstFeet(const GaitInput& input, const GaitOptions& options, G
 
 // A stride whose touchdowns only the speed threshold timed (each can be about a frame off:
 // stress_02's came 32 ms late at 30 fps, more next to frames where the foot was not seen), or
-// only two frames bracketed (half a frame either way), is named when those frames could move
-// its duration by more than `flag_fraction` (issue 12: no stride off by over 5 % without a
-// warning). At 30 fps one threshold touchdown is 9 % of a dove's 0.36 s stride, two
-// bracketed ones as much; at 60 fps 4.6 %, not named. The duty factor's share is said in the
-// same warning.
+// only two frames bracketed or the √height line through two (half a frame either way), is
+// named when those frames could move its duration by more than `flag_fraction` (issue 12: no
+// stride off by over 5 % without a warning). The √height line is exact only for a foot whose
+// vertical speed is continuous; on a robot's linear-descent landing at 30 fps, which the leg
+// fit rounds off, it put a touchdown 23 ms late, and with a bracketed one 13 ms early the
+// stride was 6.2 % short, unnamed. At 30 fps one threshold touchdown is 9 % of a dove's 0.36 s
+// stride, two bracketed ones as much; at 60 fps 4.6 %, not named. Only the trial's shared
+// shape (event_shape_fit.h) times an event to within a fraction of a frame. The duty factor's
+// share is said in the same warning.
 void EventTimingWarnings(const GaitInput& input, const Clip& clip,
                          const PlausibilityOptions& options, GaitAnalysis* out) {
   const double dt = clip.dt();
@@ -511,9 +541,9 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
     const std::vector<bool>& seen = input.legs[s.leg].observed;
     // How far, in frames, each event may be off.
     auto frames = [&](EventTiming timing, double t) {
-      return timing == EventTiming::kSpeedThreshold  ? clip.ThresholdEventFrames(seen, t)
-             : timing == EventTiming::kHeightBracket ? 0.5
-                                                     : 0.0;
+      return timing == EventTiming::kSpeedThreshold ? clip.ThresholdEventFrames(seen, t)
+             : timing == EventTiming::kShapeFitted  ? 0.0
+                                                    : 0.5;
     };
     const double touchdown = frames(s.touchdown_timing, s.touchdown_s);
     const double liftoff = frames(s.liftoff_timing, s.liftoff_s);
@@ -525,13 +555,18 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
     w.precision(3);
     w << "stride " << s.index << " of leg '" << out->legs[s.leg].name << "': ";
     std::vector<std::string> which;
-    bool by_speed = false, bracketed = false;
+    bool by_speed = false, bracketed = false, by_line = false;
     auto name = [&](double n, EventTiming timing, const char* event) {
       if (n == 0) return;
-      const bool bracket = timing == EventTiming::kHeightBracket;
-      (bracket ? bracketed : by_speed) = true;
-      std::string how = bracket ? " (between two frames)" : " (by the speed alone";
-      if (!bracket) how += n == 1 ? ")" : ", " + std::to_string(static_cast<int>(n)) + " frames)";
+      std::string how;
+      if (timing == EventTiming::kHeightBracket) {
+        bracketed = true, how = " (between two frames)";
+      } else if (timing == EventTiming::kHeightRefined) {
+        by_line = true, how = " (by √height over two frames)";
+      } else {
+        by_speed = true, how = " (by the speed alone";
+        how += n == 1 ? ")" : ", " + std::to_string(static_cast<int>(n)) + " frames)";
+      }
       which.push_back(event + how);
     };
     name(touchdown, s.touchdown_timing, "its touchdown");
@@ -542,9 +577,13 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
     const bool unseen = std::max({touchdown, liftoff, next}) > 1;
     w << (which.size() == 1 ? " was" : " were")
       << " timed without the foot's height showing the moment (";
-    if (bracketed)
-      w << "between two frames an event can be up to half a frame, " << 0.5 * dt * 1e3 << " ms, off"
+    if (bracketed || by_line) {
+      w << (bracketed && by_line ? "between two frames, or by √height through two, "
+            : bracketed          ? "between two frames "
+                                 : "by √height through two frames ")
+        << "an event can be half a frame, " << 0.5 * dt * 1e3 << " ms, off"
         << (by_speed ? "; " : "");
+    }
     if (by_speed)
       w << "by the speed alone about a frame, " << dt * 1e3 << " ms"
         << (unseen ? ", more by the frames beside it where the foot was not seen, as counted" : "");

@@ -205,8 +205,8 @@ TagMarkerTracker::SearchPlan TagMarkerTracker::PlanSearch(const cv::Size& frame_
   for (int i = 0; i < n; ++i) {
     if (!near_anchor[i]) continue;
     searched[i] = true;
-    // Long lost (often a far-leg tag behind the trunk): every few frames only, each tag in
-    // its own turn, which keeps a long occlusion cheap.
+    // Long lost (often a far-leg tag behind the trunk): once per lost_search_interval frames,
+    // each tag in its own turn.
     const State& st = states_[i];
     if ((!st.last || st.missed > options_.coast_frames) &&
         (frame_ + i) % options_.lost_search_interval != 0) {

@@ -50,12 +50,17 @@ struct TagTrackerOptions {
   double max_speed_m_s = 4.0;    // the fastest a marker moves (a swinging foot peaks near 3 m/s)
   int coast_frames = 6;          // lost longer than this: searched in the whole frame
   int full_frame_interval = 6;   // at most one whole-frame search per this many frames,
-  double full_frame_wait_s = 0.1;  // and at least one per this long while one is wanted (6
-                                   // frames at 60 fps; at 30 fps 6 frames were 0.2 s, and
-                                   // robot_03's far foot tag, lost in a swing with its tibia
-                                   // tag, came back 3 frames after its touchdown)
-  int lost_search_interval = 6;  // a tag lost longer than coast_frames is looked for near
-                                 // its linked tags once per this many frames
+  // and at least one per this long while one is wanted: every frame at 30 fps, every other at
+  // 60. (At 0.1 s, robot_03's tags, at 30 fps, waited 3 frames for a whole-frame search after
+  // the clip's start with a clean decode in every one, margin 160-240; 6 frames, 0.2 s, had
+  // kept its far foot tag, lost in a swing with its tibia tag, until after its touchdown.)
+  double full_frame_wait_s = 1.0 / 30;
+  // A tag lost longer than coast_frames is looked for near its linked tags once per this many
+  // frames. 1: every frame. At 6 (one frame in six, to keep a long occlusion cheap) a tag
+  // coming back from behind the other leg waited up to 5 frames in plain view (robot_03 at
+  // 30 fps: a tibia tag decoded on the whole frame with margin 190, not searched for 7 frames);
+  // searching every frame costs sample_videos/robot_walk's `track` ~0.1 s of 0.5 s.
+  int lost_search_interval = 1;
   double link_tolerance = 0.25;  // allowed error of the implied joint, share of the link
   double link_slack_px = 4;      // plus this, for blur and the tags' different depths
   double min_decision_margin = 10;  // below this a decode is too weak to trust
