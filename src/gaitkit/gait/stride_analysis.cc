@@ -319,7 +319,8 @@ bool SwingBeforeSeen(const std::vector<bool>& observed, const Phase& swing) {
 }
 
 // Whole strides of every leg: touchdown, lift-off and next touchdown all inside the clip and
-// seen, both footprints seen, and the swing before the touchdown seen (SwingBeforeSeen). Returns the partial or unobserved ones dropped, per leg.
+// seen, both footprints seen, and the swing before the touchdown seen (SwingBeforeSeen).
+// Returns the partial or unobserved ones dropped, per leg.
 std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options,
                               const std::vector<std::vector<Phase>>& phases, const Clip& clip,
                               GaitAnalysis* out) {
@@ -336,7 +337,7 @@ std::vector<int> WholeStrides(const GaitInput& input, const GaitOptions& options
         continue;
       }
       const Phase &before = ph[i - 1], &a = ph[i], &b = ph[i + 2];
-      // The swing before the touchdown seen (below). A swing between two stances may show a
+      // The swing before the touchdown seen (above). A swing between two stances may show a
       // single frame: the fit spans the frames it missed from both sides (30 fps smears).
       if (!a.footprint_valid || !b.footprint_valid || !clip.Observed(seen, a.t_begin, margin) ||
           !clip.Observed(seen, a.t_end, margin) || !clip.Observed(seen, b.t_begin, margin) ||
