@@ -164,7 +164,7 @@ TEST(StrideAnalysisTest, ThresholdTimedTouchdownAtLowFrameRateIsNamed) {
   const std::vector<std::string> counted = timing(gap);
   ASSERT_EQ(counted.size(), 2u) << ::testing::PrintToString(gap.warnings);
   EXPECT_THAT(counted[1], ::testing::HasSubstr("stride 0 of leg '" + gap.legs[1].name +
-                                               "': its touchdown (by √height over two frames)"));
+                                               "': its touchdown (by √height through two frames)"));
   EXPECT_THAT(counted[1], ::testing::HasSubstr("by √height through two, an event can be half a "
                                                "frame, 16.7 ms, off"));
   EXPECT_THAT(counted[1], ::testing::HasSubstr("up to 7 %"));

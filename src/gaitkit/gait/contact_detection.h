@@ -54,7 +54,9 @@ enum class EventTiming {
   // The midpoint of the last frame on the stance level and the first clear of it, where
   // nothing else timed it: within half a frame.
   kHeightBracket,
-  kHeightRefined,  // √height extrapolated to the stance level
+  // √height extrapolated to the stance level: exact for a foot whose vertical speed is
+  // continuous, up to about half a frame off for another landing (a linear descent).
+  kHeightRefined,
   kShapeFitted,    // the trial's own touchdown or lift-off shape (event_shape_fit.h)
 };
 

@@ -563,7 +563,7 @@ void EventTimingWarnings(const GaitInput& input, const Clip& clip,
       if (timing == EventTiming::kHeightBracket) {
         bracketed = true, how = " (between two frames)";
       } else if (timing == EventTiming::kHeightRefined) {
-        by_line = true, how = " (by √height over two frames)";
+        by_line = true, how = " (by √height through two frames)";
       } else {
         by_speed = true, how = " (by the speed alone";
         how += n == 1 ? ")" : ", " + std::to_string(static_cast<int>(n)) + " frames)";

@@ -89,8 +89,8 @@ struct Stride {
   double double_support_fraction = kNaN;  // NaN: another leg was not observed throughout
   double velocity_m_s = 0;
   // How its events were timed: one the speed threshold timed can be about a frame off (the
-  // speed is a central difference over two frames), one two frames bracketed half a frame,
-  // which at a low frame rate is a large share of a stride.
+  // speed is a central difference over two frames), one bracketed by two frames or timed by
+  // √height through two half a frame, which at a low frame rate is a large share of a stride.
   EventTiming touchdown_timing = EventTiming::kHeightRefined;
   EventTiming liftoff_timing = EventTiming::kHeightRefined;
   EventTiming next_touchdown_timing = EventTiming::kHeightRefined;
